@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(vsl LANGUAGES C CXX VERSION 0.1.0)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(VSL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(VSL_BUILD_TESTS "Build the test suite" ON)
+
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+if(VSL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Vulkan REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(Threads REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image_write.h PATHS /usr/include/stb REQUIRED)
+
+include(third_party/shaders.cmake)
+include(third_party/version.cmake)
+
+add_subdirectory(shaders)
+add_subdirectory(src)
+if(VSL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

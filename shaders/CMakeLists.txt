@@ -1,0 +1,4 @@
+file(GLOB VSL_SHADERS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.comp)
+vsl_compile_shaders(vsl_shaders ${VSL_SHADERS})

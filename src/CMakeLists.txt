@@ -1,0 +1,31 @@
+# One static library per layer; each links only the layers under it:
+# core -> scene -> gpu -> render -> app.
+function(vsl_layer name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  list(FILTER srcs EXCLUDE REGEX "/main\\.cpp$")
+  add_library(vsl_${name} STATIC ${srcs})
+  target_include_directories(vsl_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
+
+vsl_layer(core)
+target_include_directories(vsl_core PUBLIC ${GLM_INCLUDE_DIR} ${CMAKE_SOURCE_DIR}/shaders)
+target_include_directories(vsl_core PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(vsl_core PUBLIC OpenEXR::OpenEXR Threads::Threads)
+target_compile_definitions(vsl_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+
+vsl_layer(scene)
+target_link_libraries(vsl_scene PUBLIC vsl_core PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+target_compile_definitions(vsl_scene PUBLIC VSL_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
+
+vsl_layer(gpu)
+target_link_libraries(vsl_gpu PUBLIC vsl_core Vulkan::Vulkan)
+
+vsl_layer(render)
+target_link_libraries(vsl_render PUBLIC vsl_gpu vsl_scene vsl_shaders)
+
+vsl_layer(app)
+target_link_libraries(vsl_app PUBLIC vsl_render nlohmann_json::nlohmann_json)
+add_dependencies(vsl_app vsl_version)
+
+add_executable(vsl app/main.cpp)
+target_link_libraries(vsl PRIVATE vsl_app)

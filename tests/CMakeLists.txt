@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(vsl_tests ${test_srcs})
+target_link_libraries(vsl_tests PRIVATE vsl_app GTest::gtest GTest::gtest_main)
+target_include_directories(vsl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(vsl_tests PRIVATE
+  VSL_BINARY="$<TARGET_FILE:vsl>"
+  VSL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  VSL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(vsl_tests vsl)
+
+# Every test runs under the Khronos validation layer; the context counts its
+# messages and the tests fail on any.
+gtest_discover_tests(vsl_tests
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "VSL_VALIDATION=1")
