@@ -1,0 +1,54 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared/types.h"
+
+layout(location = 0) in vec3 v_position;
+layout(location = 1) in vec3 v_normal;
+layout(location = 2) in vec2 v_uv;
+layout(location = 3) in vec4 v_tangent;
+
+layout(push_constant) uniform Push { GbufferPush pc; };
+
+layout(std430, set = GBUF_SET_SCENE, binding = GBUF_BIND_MATERIALS) readonly buffer Materials {
+  GpuMaterial materials[];
+};
+layout(set = GBUF_SET_MATERIAL, binding = GBUF_BIND_BASE_TEXTURE) uniform sampler2D base_texture;
+
+// Specialization: scenes without textures skip the lookup entirely.
+layout(constant_id = 0) const bool HAS_TEXTURES = true;
+
+layout(location = GBUF_POSITION) out vec4 o_position;
+layout(location = GBUF_NORMAL) out vec4 o_normal;
+layout(location = GBUF_BASE) out vec4 o_base;
+layout(location = GBUF_EMISSION) out vec4 o_emission;
+layout(location = GBUF_GEOMETRIC) out vec4 o_geometric;
+layout(location = GBUF_TANGENT) out vec4 o_tangent;
+
+void main() {
+  GpuMaterial m = materials[pc.material];
+  bool double_sided = m.emission.w > 0.5;
+  // glTF: back faces of single-sided materials are not rendered.
+  if (!double_sided && !gl_FrontFacing) discard;
+
+  vec3 ng = normalize(cross(dFdx(v_position), dFdy(v_position)));
+  // Orient the geometric normal to the side the camera sees.
+  ng = gl_FrontFacing ? ng : -ng;
+  vec3 ns = v_normal;
+  float len = length(ns);
+  ns = len > 1e-20 ? ns / len : ng;
+  if (!gl_FrontFacing) ns = -ns;
+
+  vec4 base = m.base_color;
+  if (HAS_TEXTURES && m.extra.y > 0.5) base *= texture(base_texture, v_uv);
+
+  // The cross-product normal has the raster's orientation: make it agree
+  // with the shading normal's side.
+  if (dot(ng, ns) < 0.0) ng = -ng;
+
+  o_position = vec4(v_position, 1.0);
+  o_normal = vec4(ns, m.params.y);
+  o_base = vec4(base.rgb, m.params.x);
+  o_emission = vec4((gl_FrontFacing || double_sided) ? m.emission.rgb : vec3(0.0), float(pc.material));
+  o_geometric = vec4(ng, m.params.z);
+  o_tangent = vec4(v_tangent.xyz, m.params.w);
+}

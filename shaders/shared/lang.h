@@ -1,0 +1,36 @@
+// Lets one header compile as GLSL (glslang) and as C++ (over GLM), so that
+// the shader, the CPU reference and the tests share one implementation.
+#ifndef VSL_SHARED_LANG_H
+#define VSL_SHARED_LANG_H
+
+#ifdef __cplusplus
+#include <cmath>
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace vsl::shader {
+using glm::vec2; using glm::vec3; using glm::vec4; using glm::mat3; using glm::mat4;
+using glm::ivec2; using glm::uvec2; using glm::uvec4;
+using uint = std::uint32_t;
+using glm::dot; using glm::cross; using glm::normalize; using glm::length; using glm::clamp;
+using glm::mix; using glm::max; using glm::min; using glm::abs; using glm::sqrt;
+using glm::sign; using glm::fract;
+using std::cos; using std::sin; using std::pow; using std::floor;
+inline float inversesqrt(float x) { return 1.0f / std::sqrt(x); }
+}  // namespace vsl::shader
+#define VSL_BEGIN namespace vsl::shader {
+#define VSL_END }
+#define INOUT(T) T&
+#define OUT(T) T&
+#define VSL_INLINE inline
+#else
+#define VSL_BEGIN
+#define VSL_END
+#define INOUT(T) inout T
+#define OUT(T) out T
+#define VSL_INLINE
+#endif
+
+#define VSL_PI 3.14159265358979323846
+#define VSL_INV_PI 0.31830988618379067154
+
+#endif

@@ -1,0 +1,89 @@
+// Shadow-map projections shared by the shadow pass (vertex shader) and the
+// lookup in the shading pass. Cube faces use vsl's own convention: face f
+// looks along axis f/2 with sign + for even f; the other two axes, in cyclic
+// order, are the image axes. Culling is off in the shadow pass, so the
+// handedness of a face does not matter.
+#ifndef VSL_SHARED_SHADOW_H
+#define VSL_SHARED_SHADOW_H
+
+#include "shared/lang.h"
+#include "shared/types.h"
+
+VSL_BEGIN
+
+// Perspective depth for a 90-degree face: A + B / z, z in [near, far].
+VSL_INLINE vec2 cube_depth_coeffs(float near_z, float far_z) {
+  float a = far_z / (far_z - near_z);
+  return vec2(a, -a * near_z);
+}
+
+VSL_INLINE float axis_component(vec3 v, int axis) {
+  return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
+}
+
+// Clip coordinates of `rel` (point minus light position) on cube face `face`.
+VSL_INLINE vec4 cube_face_clip(vec3 rel, int face, float near_z, float far_z) {
+  int axis = face / 2;
+  float s = (face % 2 == 0) ? 1.0f : -1.0f;
+  float z = s * axis_component(rel, axis);
+  float u = axis_component(rel, (axis + 1) % 3);
+  float v = axis_component(rel, (axis + 2) % 3);
+  vec2 c = cube_depth_coeffs(near_z, far_z);
+  return vec4(u, v, c.x * z + c.y, z);
+}
+
+// Orthonormal basis around a unit direction (Duff et al. 2017), for the
+// directional light's orthographic map.
+VSL_INLINE void basis_from(vec3 n, OUT(vec3) t, OUT(vec3) b) {
+  float s = n.z >= 0.0f ? 1.0f : -1.0f;
+  float a = -1.0f / (s + n.z);
+  float k = n.x * n.y * a;
+  t = vec3(1.0f + s * n.x * n.x * a, s * k, -s * n.x);
+  b = vec3(k, s + n.y * n.y * a, -n.y);
+}
+
+// Orthographic clip coordinates for a directional light: `rel` is the point
+// minus the scene centre, `dir` the travel direction, `extent` the scene radius.
+VSL_INLINE vec4 ortho_clip(vec3 rel, vec3 dir, float extent) {
+  vec3 t;
+  vec3 b;
+  basis_from(dir, t, b);
+  return vec4(dot(rel, t) / extent, dot(rel, b) / extent,
+              (dot(rel, dir) + extent) / (2.0f * extent), 1.0f);
+}
+
+// Where a point lands in a light's maps: (u, v) in [0,1], layer, depth.
+struct ShadowCoord {
+  vec2 uv;
+  float layer;
+  float depth;
+  float texel_world;  // world size of one texel at this point
+};
+
+VSL_INLINE ShadowCoord shadow_coord(GpuLight light, vec3 x, float resolution) {
+  ShadowCoord sc;
+  if (int(light.position.w) == LIGHT_DIRECTIONAL) {
+    vec4 c = ortho_clip(x - vec3(light.position), vec3(light.axis), light.shadow.z);
+    sc.uv = vec2(c.x, c.y) * 0.5f + vec2(0.5f);
+    sc.layer = light.shadow.x;
+    sc.depth = c.z;
+    sc.texel_world = 2.0f * light.shadow.z / resolution;
+    return sc;
+  }
+  vec3 rel = x - vec3(light.position);
+  vec3 a = abs(rel);
+  int axis = (a.x >= a.y && a.x >= a.z) ? 0 : (a.y >= a.z ? 1 : 2);
+  float comp = axis_component(rel, axis);
+  int face = 2 * axis + (comp < 0.0f ? 1 : 0);
+  vec4 c = cube_face_clip(rel, face, light.shadow.y, light.shadow.z);
+  float z = max(c.w, 1e-30f);
+  sc.uv = vec2(c.x, c.y) / z * 0.5f + vec2(0.5f);
+  sc.layer = light.shadow.x + float(face);
+  sc.depth = c.z / z;
+  sc.texel_world = 2.0f * z / resolution;
+  return sc;
+}
+
+VSL_END
+
+#endif

@@ -1,0 +1,92 @@
+// Host/device structs and binding numbers for the raster passes. std430
+// layout: only vec4 and scalar members in a 16-byte rhythm, checked on the
+// host with static_assert (see render/layout_checks.cpp).
+#ifndef VSL_SHARED_TYPES_H
+#define VSL_SHARED_TYPES_H
+
+#include "shared/lang.h"
+
+VSL_BEGIN
+
+// A material as the G-buffer pass reads it (scene Material, flattened).
+struct GpuMaterial {
+  vec4 base_color;      // linear RGBA factor
+  vec4 emission;        // rgb radiance, w: 1 if double-sided
+  vec4 params;          // metallic, roughness, anisotropy strength, anisotropy rotation
+  vec4 specular;        // rgb specular colour factor, w: specular factor
+  vec4 extra;           // x: ior, y: 1 if it has a base-colour texture
+};
+
+// A light that is shadow-mapped: punctual lights and point samples on area
+// emitters (cosine emission).
+#define LIGHT_POINT 0
+#define LIGHT_SPOT 1
+#define LIGHT_AREA_SAMPLE 2
+#define LIGHT_DIRECTIONAL 3
+struct GpuLight {
+  vec4 position;   // xyz, w: kind (LIGHT_*)
+  vec4 axis;       // xyz: area normal / spot or directional travel direction; w: spot cos(outer)
+  vec4 intensity;  // rgb: I (point/spot, W/sr), Le*A/pdf (area sample), E (directional); w: spot cos(inner)
+  vec4 shadow;     // x: first layer, y: near, z: far (or ortho half-extent), w: 1 if double-sided
+};
+
+// One rendered shadow view: which light, which cube face, which layer.
+struct GpuShadowView {
+  uint light;  // index into the light buffer
+  uint face;   // 0..5 cube faces (+x,-x,+y,-y,+z,-z); 0 for directional
+  uint layer;  // array layer of the shadow image
+  uint pad;
+};
+
+struct GbufferPush {
+  mat4 view_proj;
+  uint material;
+  uint pad0, pad1, pad2;
+};
+
+struct ShadowPush {
+  uint first_view;
+  uint resolution;
+  uint pad0, pad1;
+};
+
+struct ShadePush {
+  vec4 camera;       // xyz camera position, w: weight of this pass (1/spp)
+  uint first_light;  // into the light buffer
+  uint light_count;
+  uint add_emission;  // 1 on the first batch
+  uint width;
+  uint height;
+  uint shadow_resolution;
+  float normal_offset;  // shadow normal offset, in shadow-map texels
+  uint pad0;
+};
+
+VSL_END
+
+#define GBUF_POSITION 0
+#define GBUF_NORMAL 1
+#define GBUF_BASE 2
+#define GBUF_EMISSION 3
+#define GBUF_GEOMETRIC 4
+#define GBUF_TANGENT 5
+#define GBUF_COUNT 6
+
+// Shading pass bindings (set 0).
+#define SHADE_BIND_GBUFFER 0  // GBUF_COUNT storage images, bindings 0..5
+#define SHADE_BIND_ACCUM 6
+#define SHADE_BIND_LIGHTS 7
+#define SHADE_BIND_SHADOW 8
+#define SHADE_BIND_MATERIALS 9
+
+// G-buffer pass bindings.
+#define GBUF_SET_SCENE 0
+#define GBUF_BIND_MATERIALS 0
+#define GBUF_SET_MATERIAL 1
+#define GBUF_BIND_BASE_TEXTURE 0
+
+// Shadow pass bindings.
+#define SHADOW_BIND_LIGHTS 0
+#define SHADOW_BIND_VIEWS 1
+
+#endif

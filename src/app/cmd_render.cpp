@@ -1,0 +1,123 @@
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "core/atomic_file.h"
+#include "core/image.h"
+#include "gpu/context.h"
+#include "render/renderer.h"
+#include "scene/builtin.h"
+#include "vsl_version.h"
+
+namespace vsl {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string joined_args(const Options& o) {
+  std::string s;
+  for (std::size_t i = 0; i < o.args.size(); ++i) s += (i ? " " : "") + o.args[i];
+  return s;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  AtomicFile f(path);
+  f.write(text.data(), text.size());
+  f.commit();
+}
+
+}  // namespace
+
+int validation_status(int messages) {
+  if (messages == 0) return 0;
+  std::fprintf(stderr, "vsl: %d validation message(s): failing\n", messages);
+  return 3;
+}
+
+int cmd_render(const Options& o) {
+  const auto t0 = Clock::now();
+  // Refuse unwritable outputs before any work is done.
+  check_writable(o.exr);
+  check_writable(o.png);
+  if (!o.stats.empty()) check_writable(o.stats);
+
+  Scene scene = load_scene(o.scene);
+  const double t_load = seconds_since(t0);
+
+  ContextOptions co;
+  co.device = o.device;
+  co.validation = o.validate;
+  co.quiet = o.render.quiet;
+  apply_validation_env(co);
+  Context ctx(co);
+  if (!o.render.quiet)
+    std::fprintf(stderr, "vsl: %s: %zu triangles, %zu punctual lights on %s\n", o.scene.c_str(),
+                 scene.triangle_count(), scene.lights.size(), ctx.device_name().c_str());
+
+  const auto t1 = Clock::now();
+  RenderResult r = render_direct(ctx, scene, o.render);
+  const double t_render = seconds_since(t1);
+
+  const std::size_t nonfinite = r.image.count_nonfinite();
+  if (nonfinite) std::fprintf(stderr, "vsl: warning: %zu non-finite pixel values\n", nonfinite);
+
+  Metadata meta = {{"vsl:scene", o.scene},
+                   {"vsl:command", joined_args(o)},
+                   {"vsl:device", ctx.device_name()},
+                   {"vsl:renderSeconds", std::to_string(t_render)},
+                   {"vsl:gitRevision", VSL_GIT_REVISION}};
+  write_exr(o.exr, r.image, meta);
+  write_png(o.png, r.image, o.exposure);
+
+  if (!o.stats.empty()) {
+    nlohmann::json j;
+    j["scene"] = o.scene;
+    j["device"] = ctx.device_name();
+    j["git_revision"] = VSL_GIT_REVISION;
+    j["resolution"] = {{"width", o.render.width}, {"height", o.render.height}};
+    j["settings"] = {{"spp", o.render.spp},
+                     {"seed", o.render.seed},
+                     {"area_samples", o.render.area_samples},
+                     {"shadow_resolution", o.render.shadow_resolution},
+                     {"exposure", o.exposure}};
+    j["counts"] = {{"triangles", scene.triangle_count()},
+                   {"punctual_lights", scene.lights.size()},
+                   {"emissive_triangles", emissive_triangles(scene).size()},
+                   {"shadowed_lights", r.stats.lights},
+                   {"shadow_maps", r.stats.shadow_maps},
+                   {"batches", r.stats.batches}};
+    nlohmann::json stages = nlohmann::json::object();
+    for (const auto& [name, t] : r.stats.stage_seconds) stages[name] = t;
+    j["gpu_seconds"] = stages;
+    j["seconds"] = {{"load", t_load}, {"render", t_render}, {"total", seconds_since(t0)}};
+    j["nonfinite_values"] = nonfinite;
+    j["validation_messages"] = ctx.validation_messages();
+    write_text(o.stats, j.dump(2) + "\n");
+  }
+  if (!o.render.quiet)
+    std::fprintf(stderr, "vsl: wrote %s and %s (%dx%d, %.2f s)\n", o.exr.c_str(), o.png.c_str(),
+                 o.render.width, o.render.height, seconds_since(t0));
+  return validation_status(ctx.validation_messages());
+}
+
+int cmd_devices(const Options&) {
+  const auto devs = Context::list_devices();
+  if (devs.empty()) {
+    std::printf("no Vulkan devices\n");
+    return 1;
+  }
+  for (std::size_t i = 0; i < devs.size(); ++i)
+    std::printf("%zu: %s (Vulkan %u.%u)\n", i, devs[i].name.c_str(), VK_API_VERSION_MAJOR(devs[i].api_version),
+                VK_API_VERSION_MINOR(devs[i].api_version));
+  return 0;
+}
+
+}  // namespace vsl

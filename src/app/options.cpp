@@ -1,0 +1,131 @@
+#include "app/options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <map>
+
+#include "core/error.h"
+
+namespace vsl {
+
+namespace {
+
+long long parse_int(const std::string& flag, const std::string& v, long long lo, long long hi) {
+  errno = 0;
+  char* end = nullptr;
+  const long long x = std::strtoll(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno == ERANGE)
+    fail(flag, ": expected an integer, got '", v, "'");
+  if (x < lo || x > hi) fail(flag, ": ", v, " is out of range [", lo, ", ", hi, "]");
+  return x;
+}
+
+float parse_float(const std::string& flag, const std::string& v, double lo, double hi) {
+  errno = 0;
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
+    fail(flag, ": expected a finite number, got '", v, "'");
+  if (x < lo || x > hi) fail(flag, ": ", v, " is out of range [", lo, ", ", hi, "]");
+  return float(x);
+}
+
+void parse_res(const std::string& v, int& w, int& h) {
+  const auto x = v.find('x');
+  if (x == std::string::npos) fail("--res: expected WxH (e.g. 512x512), got '", v, "'");
+  w = int(parse_int("--res", v.substr(0, x), 1, 65536));
+  h = int(parse_int("--res", v.substr(x + 1), 1, 65536));
+}
+
+std::string stem(const std::string& scene) {
+  std::filesystem::path p(scene);
+  return p.stem().string().empty() ? "vsl" : p.stem().string();
+}
+
+}  // namespace
+
+std::string usage(const std::string& command) {
+  if (command == "render")
+    return
+        "usage: vsl render [SCENE] [options]\n"
+        "  Renders SCENE (a built-in name or a .gltf/.glb path; default cornell-glossy)\n"
+        "  headless with shadow-mapped direct light, and writes a linear EXR and a PNG.\n"
+        "\n"
+        "  -o FILE              EXR output (default: <scene>.exr)\n"
+        "  --png FILE           PNG output (default: the EXR path with .png)\n"
+        "  --res WxH            image size in pixels (default 512x512)\n"
+        "  --spp N              jittered samples per pixel (default 1)\n"
+        "  --seed S             random seed (default 1)\n"
+        "  --area-samples M     point samples over the area lights (default 64)\n"
+        "  --shadow-res P       shadow-map resolution (default 512)\n"
+        "  --exposure EV        PNG exposure in stops (default 0)\n"
+        "  --stats FILE         write stage times and counts as JSON\n"
+        "  --device NAME|INDEX  Vulkan device (see 'vsl devices'; default: the best GPU)\n"
+        "  --validate           enable the Khronos validation layer; fail on any message\n"
+        "  --quiet              no progress on stderr\n"
+        "  -h, --help           this help\n";
+  if (command == "devices")
+    return "usage: vsl devices\n  Lists the Vulkan devices and their indices for --device.\n";
+  return
+      "usage: vsl <command> [options]\n"
+      "  vsl renders glossy global illumination with virtual spherical lights.\n"
+      "\n"
+      "commands:\n"
+      "  render    render a scene headless to EXR and PNG\n"
+      "  devices   list Vulkan devices\n"
+      "  help      this help; 'vsl help render' for a command's options\n"
+      "  version   print the version\n";
+}
+
+Options parse_options(int argc, const char* const* argv) {
+  Options o;
+  for (int i = 0; i < argc; ++i) o.args.emplace_back(argv[i]);
+  if (argc < 2) fail("no command given (try 'vsl help')");
+  o.command = argv[1];
+  if (o.command == "-h" || o.command == "--help") { o.command = "help"; return o; }
+  if (o.command == "--version") { o.command = "version"; return o; }
+  if (o.command == "help") {
+    if (argc > 2) o.scene = argv[2];
+    return o;
+  }
+  if (o.command != "render" && o.command != "devices" && o.command != "version")
+    fail("unknown command '", o.command, "' (try 'vsl help')");
+
+  bool have_scene = false;
+  RenderSettings& r = o.render;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) fail(a, ": missing value");
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") o.help = true;
+    else if (a == "-o" || a == "--output") o.exr = value();
+    else if (a == "--png") o.png = value();
+    else if (a == "--stats") o.stats = value();
+    else if (a == "--device") o.device = value();
+    else if (a == "--res") parse_res(value(), r.width, r.height);
+    else if (a == "--spp") r.spp = int(parse_int(a, value(), 1, 4096));
+    else if (a == "--seed") r.seed = std::uint64_t(parse_int(a, value(), 0, std::numeric_limits<long long>::max()));
+    else if (a == "--area-samples") r.area_samples = int(parse_int(a, value(), 0, 1 << 20));
+    else if (a == "--shadow-res") r.shadow_resolution = int(parse_int(a, value(), 16, 16384));
+    else if (a == "--exposure") o.exposure = parse_float(a, value(), -64.0, 64.0);
+    else if (a == "--validate") o.validate = true;
+    else if (a == "--quiet" || a == "-q") r.quiet = true;
+    else if (!a.empty() && a[0] == '-') fail("unknown option '", a, "' (try 'vsl help ", o.command, "')");
+    else if (o.command == "render" && !have_scene) { o.scene = a; have_scene = true; }
+    else fail("unexpected argument '", a, "'");
+  }
+  if (o.command == "render" && !o.help) {
+    if (o.exr.empty()) o.exr = stem(o.scene) + ".exr";
+    if (o.png.empty()) o.png = std::filesystem::path(o.exr).replace_extension(".png").string();
+    if (o.exr == o.png) fail("-o and --png name the same file '", o.exr, "'");
+  }
+  return o;
+}
+
+}  // namespace vsl

@@ -1,0 +1,81 @@
+// The Vulkan instance, the chosen device and its one graphics+compute queue.
+// Headless: no surface is needed. The validation layer is enabled by
+// ContextOptions::validation (tests set VSL_VALIDATION=1); a debug messenger
+// counts every warning and error it reports so that tests can fail on any.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace vsl {
+
+struct ContextOptions {
+  std::string device;        // "" = best; a decimal index or a name substring
+  bool validation = false;   // VK_LAYER_KHRONOS_validation + message counting
+  bool sync_validation = false;
+  std::vector<const char*> instance_extensions;  // e.g. from GLFW
+  bool quiet = false;
+};
+
+// Reads VSL_VALIDATION from the environment: "1" enables validation, "sync"
+// adds synchronization validation.
+void apply_validation_env(ContextOptions& opts);
+
+struct DeviceInfo {
+  std::string name;
+  VkPhysicalDeviceType type;
+  uint32_t api_version;
+};
+
+class Context {
+ public:
+  explicit Context(const ContextOptions& opts);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physical() const { return physical_; }
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  uint32_t queue_family() const { return queue_family_; }
+  const VkPhysicalDeviceProperties& properties() const { return props_; }
+  const std::string& device_name() const { return device_name_; }
+  bool validation() const { return validation_; }
+
+  // Warnings and errors reported by the validation layer so far.
+  int validation_messages() const { return messages_.load(); }
+
+  uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+
+  // Records with `record`, submits, and waits on a fence (headless style).
+  void submit_and_wait(const std::function<void(VkCommandBuffer)>& record);
+
+  static std::vector<DeviceInfo> list_devices();
+
+ private:
+  void release();
+  static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(
+      VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT type,
+      const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
+
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t queue_family_ = 0;
+  VkCommandPool pool_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceProperties props_{};
+  VkPhysicalDeviceMemoryProperties mem_props_{};
+  std::string device_name_;
+  bool validation_ = false;
+  std::atomic<int> messages_{0};
+};
+
+}  // namespace vsl

@@ -1,0 +1,17 @@
+#include "render/settings.h"
+
+namespace vsl {
+
+void RenderStats::add_time(const std::string& stage, double seconds) {
+  for (auto& [name, t] : stage_seconds)
+    if (name == stage) { t += seconds; return; }
+  stage_seconds.emplace_back(stage, seconds);
+}
+
+double RenderStats::time(const std::string& stage) const {
+  for (const auto& [name, t] : stage_seconds)
+    if (name == stage) return t;
+  return 0.0;
+}
+
+}  // namespace vsl

@@ -1,0 +1,95 @@
+#include "render/shadow_pass.h"
+
+#include "gpu/check.h"
+#include "gpu/context.h"
+#include "gpu/pipeline.h"
+#include "gpu/render_pass.h"
+#include "shaders/shadow.vert.h"
+#include "shared/types.h"
+
+namespace vsl {
+
+ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution, uint32_t layers,
+                       VkBuffer lights, VkBuffer views)
+    : scene_(&scene), resolution_(resolution), layers_(layers) {
+  ImageDesc d;
+  d.format = VK_FORMAT_D32_SFLOAT;
+  d.width = d.height = resolution;
+  d.layers = layers;
+  d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  d.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+  maps_ = Image2D(ctx, d);
+
+  VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  si.magFilter = VK_FILTER_NEAREST;  // D32 has no linear filter on lavapipe
+  si.minFilter = VK_FILTER_NEAREST;
+  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  si.compareEnable = VK_TRUE;
+  si.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;  // lit when the point is not behind the map
+  si.maxLod = 0.0f;
+  VkSampler s;
+  VK_CHECK(vkCreateSampler(ctx.device(), &si, nullptr, &s));
+  sampler_ = Sampler(ctx.device(), s);
+
+  RenderPassDesc rd;
+  rd.depth = VK_FORMAT_D32_SFLOAT;
+  rd.store_depth = true;
+  rd.depth_final = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+  pass_ = make_render_pass(ctx, rd);
+  framebuffer_ = make_framebuffer(ctx, pass_, {maps_.view()}, resolution, resolution, layers);
+
+  set_layout_ = make_set_layout(
+      ctx, {{SHADOW_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+            {SHADOW_BIND_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}});
+  pool_ = make_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}}, 1);
+  set_ = allocate_set(ctx, pool_, set_layout_);
+  DescriptorWriter(set_)
+      .buffer(SHADOW_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights)
+      .buffer(SHADOW_BIND_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, views)
+      .flush(ctx);
+  layout_ = make_pipeline_layout(ctx, {set_layout_}, sizeof(shader::ShadowPush),
+                                 VK_SHADER_STAGE_VERTEX_BIT);
+
+  ShaderModule vert = make_shader(ctx, spv_shadow_vert, sizeof(spv_shadow_vert));
+  GraphicsDesc gd;
+  gd.vert = vert;
+  gd.layout = layout_;
+  gd.render_pass = pass_;
+  gd.vertex_stride = sizeof(Vertex);
+  gd.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
+  gd.cull = VK_CULL_MODE_NONE;  // open geometry casts shadows from both sides
+  gd.depth_bias = true;
+  gd.depth_bias_slope = 1.5f;  // slope part of the bias; the normal offset does the rest
+  pipeline_ = make_graphics_pipeline(ctx, gd);
+}
+
+void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count) {
+  VkClearValue clear{};
+  clear.depthStencil = {1.0f, 0};
+  VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  bi.renderPass = pass_;
+  bi.framebuffer = framebuffer_;
+  bi.renderArea = {{0, 0}, {resolution_, resolution_}};
+  bi.clearValueCount = 1;
+  bi.pClearValues = &clear;
+  vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
+  VkViewport vp{0.0f, 0.0f, float(resolution_), float(resolution_), 0.0f, 1.0f};
+  VkRect2D sc{{0, 0}, {resolution_, resolution_}};
+  vkCmdSetViewport(cb, 0, 1, &vp);
+  vkCmdSetScissor(cb, 0, 1, &sc);
+  const uint32_t index_count = uint32_t(scene_->scene().indices.size());
+  if (view_count > 0 && index_count > 0) {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
+    VkDeviceSize offset = 0;
+    VkBuffer vb = scene_->vertices();
+    vkCmdBindVertexBuffers(cb, 0, 1, &vb, &offset);
+    vkCmdBindIndexBuffer(cb, scene_->indices(), 0, VK_INDEX_TYPE_UINT32);
+    shader::ShadowPush push{first_view, resolution_, 0, 0};
+    vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+    vkCmdDrawIndexed(cb, index_count, view_count, 0, 0, 0);
+  }
+  vkCmdEndRenderPass(cb);
+}
+
+}  // namespace vsl

@@ -1,0 +1,37 @@
+// Shadow maps for a batch of lights: every view (cube face or orthographic
+// map) of the batch is one instance of a single indexed draw into a layered
+// D32 array image, so a batch costs one render pass (LIMITS.md).
+#pragma once
+
+#include "gpu/handle.h"
+#include "gpu/resources.h"
+#include "render/scene_gpu.h"
+
+namespace vsl {
+
+class ShadowPass {
+ public:
+  // `layers`: capacity of the array image; `lights`, `views`: GPU buffers of
+  // GpuLight and GpuShadowView.
+  ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution, uint32_t layers,
+             VkBuffer lights, VkBuffer views);
+  void record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count);
+  const Image2D& maps() const { return maps_; }
+  VkSampler compare_sampler() const { return sampler_; }
+  uint32_t resolution() const { return resolution_; }
+
+ private:
+  const SceneGpu* scene_;
+  uint32_t resolution_, layers_;
+  Image2D maps_;
+  Sampler sampler_;
+  RenderPass pass_;
+  Framebuffer framebuffer_;
+  DescriptorSetLayout set_layout_;
+  DescriptorPool pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  PipelineLayout layout_;
+  PipelineHandle pipeline_;
+};
+
+}  // namespace vsl

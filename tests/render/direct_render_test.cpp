@@ -1,0 +1,150 @@
+// The GPU direct-light render against analytic irradiance: a point light over
+// a plane, with and without an occluder. Checks the G-buffer, the cube shadow
+// maps, the falloff and the shading pass together; the BRDF itself is tested
+// against analytic values in brdf_test.cpp.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "render/camera.h"
+#include "render/renderer.h"
+#include "shared/brdf.h"
+#include "support/gpu.h"
+
+using namespace vsl;
+
+namespace {
+
+void add_quad(Scene& s, glm::vec3 c, float half, int material) {
+  const auto base = uint32_t(s.vertices.size());
+  const glm::vec3 corners[4] = {c + glm::vec3(-half, -half, 0), c + glm::vec3(half, -half, 0),
+                                c + glm::vec3(half, half, 0), c + glm::vec3(-half, half, 0)};
+  for (glm::vec3 p : corners) {
+    Vertex v;
+    v.position = p;
+    v.normal = glm::vec3(0, 0, 1);
+    s.vertices.push_back(v);
+    s.bounds.extend(p);
+  }
+  s.primitives.push_back({uint32_t(s.indices.size()), 6, material});
+  for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) s.indices.push_back(base + i);
+}
+
+struct PlaneScene {
+  Scene scene;
+  glm::vec3 light{0.1f, 0.05f, 1.0f};
+  float intensity = 2.0f;
+  float occluder_half = 0.2f;  // square at z = 0.5 when present
+  bool occluder = false;
+};
+
+PlaneScene make_plane_scene(bool occluder) {
+  PlaneScene ps;
+  ps.occluder = occluder;
+  Material m;
+  m.base_color = glm::vec4(0.8f, 0.6f, 0.4f, 1.0f);
+  m.metallic = 0.0f;
+  m.roughness = 0.5f;
+  m.double_sided = true;
+  ps.scene.materials.push_back(m);
+  add_quad(ps.scene, glm::vec3(0.0f), 1.0f, 0);
+  if (occluder) add_quad(ps.scene, glm::vec3(0, 0, 0.5f), ps.occluder_half, 0);
+  PunctualLight pl;
+  pl.position = ps.light;
+  pl.intensity = ps.intensity;
+  ps.scene.lights.push_back(pl);
+  Camera cam;
+  cam.position = glm::vec3(0.0f, -1.6f, 2.2f);
+  cam.forward = glm::normalize(-cam.position);
+  cam.up = glm::normalize(glm::cross(glm::cross(cam.forward, glm::vec3(0, 0, 1)), cam.forward));
+  cam.yfov = 0.9f;
+  ps.scene.cameras.push_back(cam);
+  return ps;
+}
+
+// Expected radiance at the plane point x seen from the camera, or a negative
+// value where the test makes no claim (edges, penumbra, the occluder itself).
+float expected(const PlaneScene& ps, glm::vec3 x, glm::vec3 cam_pos, int channel) {
+  if (std::abs(x.x) > 0.9f || std::abs(x.y) > 0.9f) return -1.0f;
+  if (ps.occluder) {
+    // Where the light ray crosses z = 0.5, relative to the occluder square.
+    const float t = (0.5f - x.z) / (ps.light.z - x.z);
+    const glm::vec3 q = x + t * (ps.light - x);
+    const float m = std::max(std::abs(q.x), std::abs(q.y)) - ps.occluder_half;
+    if (std::abs(m) < 0.02f) return -1.0f;  // within ~2 shadow texels of the edge
+    // The camera ray must not hit the occluder.
+    const float tc = (0.5f - x.z) / (cam_pos.z - x.z);
+    const glm::vec3 qc = x + tc * (cam_pos - x);
+    if (std::max(std::abs(qc.x), std::abs(qc.y)) < ps.occluder_half + 0.02f) return -1.0f;
+    if (m < 0.0f) return 0.0f;
+  }
+  const glm::vec3 d = ps.light - x;
+  const glm::vec3 wi = glm::normalize(d);
+  const glm::vec3 wo = glm::normalize(cam_pos - x);
+  const Material& mat = ps.scene.materials[0];
+  shader::BrdfParams bp = shader::make_brdf_params(glm::vec3(mat.base_color), mat.metallic,
+                                                   mat.roughness, 0.0f, mat.ior, mat.specular,
+                                                   mat.specular_color);
+  shader::Frame fr = shader::make_frame(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), 1.0f, 0.0f);
+  const glm::vec3 f = shader::brdf_eval(bp, fr, wo, wi);
+  return f[channel] * ps.intensity * wi.z / glm::dot(d, d);
+}
+
+void check_against_analytic(bool occluder) {
+  auto ctx = test::make_test_context();
+  PlaneScene ps = make_plane_scene(occluder);
+  RenderSettings s;
+  s.width = 64;
+  s.height = 64;
+  s.quiet = true;
+  const RenderResult r = render_direct(*ctx, ps.scene, s);
+  ASSERT_EQ(r.image.count_nonfinite(), 0u);
+  const Camera& cam = ps.scene.cameras[0];
+  int checked = 0, shadowed = 0;
+  for (int py = 0; py < s.height; ++py)
+    for (int px = 0; px < s.width; ++px) {
+      glm::vec3 o, d;
+      camera_ray(cam, s.width, s.height, px + 0.5f, py + 0.5f, o, d);
+      if (d.z >= 0.0f) continue;
+      const glm::vec3 x = o - d * (o.z / d.z);
+      for (int c = 0; c < 3; ++c) {
+        const float e = expected(ps, x, cam.position, c);
+        if (e < 0.0f) continue;
+        const float got = r.image.at(px, py)[c];
+        // Float32 shading: a relative 1e-3 covers interpolation and rounding.
+        EXPECT_NEAR(got, e, 1e-3f * e + 1e-6f) << "pixel " << px << "," << py << " channel " << c;
+        ++checked;
+        if (e == 0.0f) ++shadowed;
+      }
+    }
+  EXPECT_GT(checked, 3 * 1200);
+  if (occluder) {
+    EXPECT_GT(shadowed, 3 * 100);
+  }
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+}  // namespace
+
+TEST(DirectRender, PointLightOverPlaneMatchesAnalytic) { check_against_analytic(false); }
+
+TEST(DirectRender, OccluderCastsAHardShadow) { check_against_analytic(true); }
+
+// Supersampling averages jittered samples: in a smooth region the mean over
+// spp agrees with the one-sample image (the exact linear function averages
+// to its centre value).
+TEST(DirectRender, SupersamplingPreservesSmoothRadiance) {
+  auto ctx = test::make_test_context();
+  PlaneScene ps = make_plane_scene(false);
+  RenderSettings s;
+  s.width = 32;
+  s.height = 32;
+  s.quiet = true;
+  const RenderResult one = render_direct(*ctx, ps.scene, s);
+  s.spp = 8;
+  const RenderResult many = render_direct(*ctx, ps.scene, s);
+  const float a = one.image.at(16, 16)[0], b = many.image.at(16, 16)[0];
+  EXPECT_GT(a, 0.0f);
+  EXPECT_NEAR(b, a, 0.02f * a);
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
