@@ -29,3 +29,5 @@ add_dependencies(vsl_app vsl_version)
 
 add_executable(vsl app/main.cpp)
 target_link_libraries(vsl PRIVATE vsl_app)
+# The binary sits at the top of the build tree: build/vsl.
+set_target_properties(vsl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,132 @@
+// The `vsl` command as a user meets it: help, bad flags with one-line errors
+// and a nonzero exit, no output file left behind by a failed run, and never
+// an existing output clobbered.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/image.h"
+#include "support/process.h"
+
+namespace fs = std::filesystem;
+using vsl::test::run_vsl;
+
+namespace {
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("vsl-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  // Exactly one line of output, starting "vsl: error:".
+  static void expect_one_line_error(const vsl::test::RunResult& r, const std::string& needle) {
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_EQ(r.output.rfind("vsl: error: ", 0), 0u) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_NE(r.output.find(needle), std::string::npos) << "missing '" << needle << "' in: " << r.output;
+  }
+  bool empty_dir() const { return fs::is_empty(dir_); }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(Cli, HelpForEveryCommand) {
+  auto r = run_vsl("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("render"), std::string::npos);
+  r = run_vsl("render --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("--res WxH"), std::string::npos);
+  r = run_vsl("help render");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("--spp"), std::string::npos);
+  r = run_vsl("devices");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("0: "), std::string::npos);
+}
+
+TEST_F(Cli, BadFlagsAreRefused) {
+  const std::string out = " -o " + path("x.exr") + " --quiet";
+  expect_one_line_error(run_vsl(""), "no command");
+  expect_one_line_error(run_vsl("paint"), "unknown command 'paint'");
+  expect_one_line_error(run_vsl("render --res 0x0" + out), "--res");
+  expect_one_line_error(run_vsl("render --res 64" + out), "--res");
+  expect_one_line_error(run_vsl("render --res 64x-3" + out), "--res");
+  expect_one_line_error(run_vsl("render --spp -1" + out), "--spp");
+  expect_one_line_error(run_vsl("render --spp many" + out), "--spp");
+  expect_one_line_error(run_vsl("render --exposure nan" + out), "--exposure");
+  expect_one_line_error(run_vsl("render --exposure inf" + out), "--exposure");
+  expect_one_line_error(run_vsl("render" + out + " --res"), "--res: missing value");
+  expect_one_line_error(run_vsl("render --seed" + out), "--seed: expected an integer");
+  expect_one_line_error(run_vsl("render --frobnicate" + out), "unknown option '--frobnicate'");
+  expect_one_line_error(run_vsl("render no-such-scene" + out), "unknown scene 'no-such-scene'");
+  expect_one_line_error(run_vsl("render --device 99" + out), "--device 99");
+  expect_one_line_error(run_vsl("render --device NoSuchGpu" + out), "--device NoSuchGpu");
+  EXPECT_TRUE(empty_dir());
+}
+
+TEST_F(Cli, UnwritableOutputFailsBeforeRendering) {
+  expect_one_line_error(run_vsl("render cornell --quiet -o /nonexistent-dir/x.exr"), "/nonexistent-dir/x.exr");
+  expect_one_line_error(run_vsl("render cornell --quiet -o " + path("x.exr") + " --png /nonexistent-dir/x.png"),
+                        "/nonexistent-dir/x.png");
+  expect_one_line_error(run_vsl("render cornell --quiet -o " + dir_.string()), "is a directory");
+  EXPECT_TRUE(empty_dir());
+}
+
+TEST_F(Cli, FailedRunNeverClobbersExistingOutput) {
+  const std::string exr = path("keep.exr"), png = path("keep.png");
+  std::ofstream(exr) << "old exr";
+  std::ofstream(png) << "old png";
+  const std::string bad = path("bad.gltf");
+  std::ofstream(bad) << "{ \"asset\": {\"version\": \"2.0\"}, \"nodes\": [";  // truncated JSON
+  expect_one_line_error(run_vsl("render " + bad + " --quiet -o " + exr + " --png " + png), "bad.gltf");
+  std::ifstream a(exr), b(png);
+  std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_EQ(sa, "old exr");
+  EXPECT_EQ(sb, "old png");
+  // Nothing else appeared: no temporaries, no partial files.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), 3);
+}
+
+TEST_F(Cli, RenderWritesExrPngAndStats) {
+  const std::string exr = path("c.exr"), png = path("c.png"), stats = path("c.json");
+  const auto r = run_vsl("render cornell --res 48x32 --area-samples 8 --shadow-res 128 -o " + exr +
+                         " --png " + png + " --stats " + stats + " --validate");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("wrote " + exr), std::string::npos) << r.output;
+  vsl::Metadata meta;
+  const vsl::Image img = vsl::read_exr(exr, &meta);
+  EXPECT_EQ(img.width, 48);
+  EXPECT_EQ(img.height, 32);
+  EXPECT_EQ(img.count_nonfinite(), 0u);
+  bool has_rev = false, has_scene = false;
+  for (const auto& [k, v] : meta) {
+    has_rev |= k == "vsl:gitRevision" && !v.empty();
+    has_scene |= k == "vsl:scene" && v == "cornell";
+  }
+  EXPECT_TRUE(has_rev);
+  EXPECT_TRUE(has_scene);
+  EXPECT_TRUE(fs::file_size(png) > 8);
+  std::ifstream js(stats);
+  std::string text((std::istreambuf_iterator<char>(js)), {});
+  for (const char* key : {"\"gpu_seconds\"", "\"shadow_maps\"", "\"triangles\"", "\"device\"",
+                          "\"width\": 48", "\"validation_messages\": 0"})
+    EXPECT_NE(text.find(key), std::string::npos) << key << " in " << text;
+}
+
+// Synchronization validation on a whole render, not only the core checks.
+TEST_F(Cli, SyncValidationClean) {
+  const auto r = run_vsl("render cornell-glossy --quiet --res 32x32 --spp 2 --area-samples 8 --shadow-res 64 -o " +
+                             path("s.exr"),
+                         "VSL_VALIDATION=sync");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
+}
