@@ -1,0 +1,156 @@
+// Materials: metallic-roughness factors, the extensions vsl models, and base
+// colour textures decoded to RGBA8. Factor ranges follow the glTF schemas.
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "scene/gltf_internal.h"
+
+namespace vsl::gltf {
+namespace {
+
+struct MatCtx {
+  const Ctx& ctx;
+  std::string obj;  // "material 3"
+
+  float number(const std::string& what, double v, double lo, double hi) const {
+    if (!std::isfinite(v) || v < lo || v > hi || std::fabs(v) > double(FLT_MAX))
+      ctx.fail(obj, what, " ", v, hi == DBL_MAX ? cat(" must be >= ", lo) : cat(" is outside [", lo, ", ", hi, "]"));
+    return float(v);
+  }
+};
+
+// An extension object, or nullptr. tinygltf turns an empty "{}" into a null Value.
+const tinygltf::Value* extension(const MatCtx& mc, const tinygltf::Material& m, const char* ext) {
+  const auto it = m.extensions.find(ext);
+  if (it == m.extensions.end()) return nullptr;
+  if (it->second.Type() == tinygltf::NULL_TYPE) return &it->second;
+  if (!it->second.IsObject()) mc.ctx.fail(mc.obj, ext, " is not an object");
+  return &it->second;
+}
+
+// ext.key as a number in [lo, hi], or fallback when absent.
+float ext_number(const MatCtx& mc, const tinygltf::Value* ext, const char* ext_name, const char* key,
+                 float fallback, double lo, double hi) {
+  if (!ext || !ext->IsObject() || !ext->Has(key)) return fallback;
+  const tinygltf::Value& v = ext->Get(key);
+  if (!v.IsNumber()) mc.ctx.fail(mc.obj, ext_name, ".", key, " is not a number");
+  return mc.number(cat(ext_name, ".", key), v.GetNumberAsDouble(), lo, hi);
+}
+
+glm::vec3 ext_vec3(const MatCtx& mc, const tinygltf::Value* ext, const char* ext_name, const char* key,
+                   glm::vec3 fallback, double lo, double hi) {
+  if (!ext || !ext->IsObject() || !ext->Has(key)) return fallback;
+  const tinygltf::Value& v = ext->Get(key);
+  if (!v.IsArray() || v.ArrayLen() != 3) mc.ctx.fail(mc.obj, ext_name, ".", key, " needs 3 numbers");
+  glm::vec3 out;
+  for (int i = 0; i < 3; ++i) {
+    const tinygltf::Value& c = v.Get(i);
+    if (!c.IsNumber()) mc.ctx.fail(mc.obj, ext_name, ".", key, " holds a non-number");
+    out[i] = mc.number(cat(ext_name, ".", key, "[", i, "]"), c.GetNumberAsDouble(), lo, hi);
+  }
+  return out;
+}
+
+// Decodes the image behind texture `index` to RGBA8 (tinygltf gives 8 or 16
+// bits and 1-4 channels).
+Texture decode(const Ctx& ctx, const tinygltf::Model& m, int index) {
+  const tinygltf::Texture& t = m.textures[std::size_t(index)];
+  if (t.source < 0) ctx.fail(name("texture", index), "has no image source");
+  const tinygltf::Image& img = m.images[std::size_t(t.source)];
+  const std::string obj = name("image", t.source);
+  if (img.image.empty() || img.width <= 0 || img.height <= 0)
+    ctx.fail(obj, "could not be loaded or decoded", img.uri.empty() ? "" : cat(" ('", img.uri, "')"));
+  const int comp = img.component, bytes = img.bits / 8;
+  if (comp < 1 || comp > 4 || (bytes != 1 && bytes != 2)) ctx.fail(obj, "unsupported pixel format");
+  const std::uint64_t pixels = std::uint64_t(img.width) * std::uint64_t(img.height);
+  if (img.image.size() != pixels * std::uint64_t(comp * bytes)) ctx.fail(obj, "decoded size mismatch");
+
+  Texture out;
+  out.name = !img.name.empty() ? img.name : !t.name.empty() ? t.name : img.uri;
+  if (out.name.rfind("data:", 0) == 0) out.name.clear();  // no base64 blobs as names
+  out.width = img.width;
+  out.height = img.height;
+  out.rgba8.resize(std::size_t(pixels) * 4);
+  const unsigned char* src = img.image.data();
+  auto channel = [&](std::size_t px, int c) -> std::uint8_t {
+    const unsigned char* p = src + (px * std::size_t(comp) + std::size_t(c)) * std::size_t(bytes);
+    if (bytes == 1) return p[0];
+    std::uint16_t u;
+    std::memcpy(&u, p, 2);
+    return std::uint8_t((std::uint32_t(u) * 255u + 32767u) / 65535u);
+  };
+  for (std::size_t px = 0; px < pixels; ++px) {
+    std::uint8_t* d = &out.rgba8[px * 4];
+    if (comp <= 2) {  // grey (+ alpha)
+      d[0] = d[1] = d[2] = channel(px, 0);
+      d[3] = comp == 2 ? channel(px, 1) : 255;
+    } else {
+      for (int c = 0; c < 3; ++c) d[c] = channel(px, c);
+      d[3] = comp == 4 ? channel(px, 3) : 255;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void convert_materials(const Ctx& ctx, const tinygltf::Model& model, Scene* scene) {
+  std::map<int, int> texture_of_image;  // glTF image -> Scene::textures
+  for (std::size_t i = 0; i < model.materials.size(); ++i) {
+    const tinygltf::Material& g = model.materials[i];
+    const MatCtx mc{ctx, name("material", i)};
+    const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
+    Material m;
+    m.name = g.name;
+    if (pbr.baseColorFactor.size() != 4) ctx.fail(mc.obj, "baseColorFactor needs 4 numbers");
+    for (int c = 0; c < 4; ++c)
+      m.base_color[c] = mc.number(cat("baseColorFactor[", c, "]"), pbr.baseColorFactor[std::size_t(c)], 0, 1);
+    m.metallic = mc.number("metallicFactor", pbr.metallicFactor, 0, 1);
+    m.roughness = mc.number("roughnessFactor", pbr.roughnessFactor, 0, 1);
+    if (g.emissiveFactor.size() != 3) ctx.fail(mc.obj, "emissiveFactor needs 3 numbers");
+    glm::vec3 emissive;
+    for (int c = 0; c < 3; ++c)
+      emissive[c] = mc.number(cat("emissiveFactor[", c, "]"), g.emissiveFactor[std::size_t(c)], 0, 1);
+    m.double_sided = g.doubleSided;
+
+    const char* kStrength = "KHR_materials_emissive_strength";
+    const float strength = ext_number(mc, extension(mc, g, kStrength), kStrength, "emissiveStrength", 1.0f, 0, DBL_MAX);
+    m.emission = emissive * strength;
+    if (!std::isfinite(m.emission.x + m.emission.y + m.emission.z))
+      ctx.fail(mc.obj, "emission overflows float");
+
+    const char* kAniso = "KHR_materials_anisotropy";
+    const tinygltf::Value* aniso = extension(mc, g, kAniso);
+    m.anisotropy_strength = ext_number(mc, aniso, kAniso, "anisotropyStrength", 0.0f, 0, 1);
+    m.anisotropy_rotation = ext_number(mc, aniso, kAniso, "anisotropyRotation", 0.0f, -FLT_MAX, FLT_MAX);
+
+    const char* kIor = "KHR_materials_ior";
+    m.ior = ext_number(mc, extension(mc, g, kIor), kIor, "ior", 1.5f, 0, DBL_MAX);
+    if (m.ior != 0.0f && m.ior < 1.0f) ctx.fail(mc.obj, kIor, ".ior ", m.ior, " must be 0 or >= 1");
+
+    const char* kSpec = "KHR_materials_specular";
+    const tinygltf::Value* spec = extension(mc, g, kSpec);
+    m.specular = ext_number(mc, spec, kSpec, "specularFactor", 1.0f, 0, 1);
+    m.specular_color = ext_vec3(mc, spec, kSpec, "specularColorFactor", glm::vec3(1.0f), 0, DBL_MAX);
+
+    const tinygltf::TextureInfo& base = pbr.baseColorTexture;
+    if (base.index >= 0) {
+      if (base.texCoord != 0)
+        ctx.fail(mc.obj, "baseColorTexture uses TEXCOORD_", base.texCoord, " (only TEXCOORD_0 is supported)");
+      const int image = model.textures[std::size_t(base.index)].source;
+      const auto it = texture_of_image.find(image);
+      if (it != texture_of_image.end()) {
+        m.base_color_texture = it->second;
+      } else {
+        scene->textures.push_back(decode(ctx, model, base.index));
+        m.base_color_texture = int(scene->textures.size() - 1);
+        texture_of_image[image] = m.base_color_texture;
+      }
+    }
+    scene->materials.push_back(m);
+  }
+}
+
+}  // namespace vsl::gltf
