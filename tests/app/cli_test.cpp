@@ -130,3 +130,18 @@ TEST_F(Cli, SyncValidationClean) {
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
 }
+
+// Every file of the loader's malformed corpus, through the command: one-line
+// error naming the file, exit 1, and no output file.
+TEST_F(Cli, MalformedCorpusLeavesNoOutput) {
+  int cases = 0;
+  for (const auto& entry : fs::directory_iterator(VSL_TEST_DATA "/malformed")) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".gltf" && ext != ".glb") continue;
+    const auto r = run_vsl("render '" + entry.path().string() + "' --quiet -o " + path("out.exr"));
+    expect_one_line_error(r, entry.path().filename().string());
+    EXPECT_TRUE(empty_dir()) << entry.path();
+    ++cases;
+  }
+  EXPECT_GE(cases, 60);
+}
