@@ -1,5 +1,5 @@
 # One static library per layer; each links only the layers under it:
-# core -> scene -> gpu -> render -> app.
+# core -> scene -> host/gpu -> render -> app.
 function(vsl_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX "/main\\.cpp$")
@@ -17,11 +17,14 @@ vsl_layer(scene)
 target_link_libraries(vsl_scene PUBLIC vsl_core PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 target_compile_definitions(vsl_scene PUBLIC VSL_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
 
+vsl_layer(host)
+target_link_libraries(vsl_host PUBLIC vsl_scene PRIVATE embree nanoflann::nanoflann TBB::tbb)
+
 vsl_layer(gpu)
 target_link_libraries(vsl_gpu PUBLIC vsl_core Vulkan::Vulkan)
 
 vsl_layer(render)
-target_link_libraries(vsl_render PUBLIC vsl_gpu vsl_scene vsl_shaders)
+target_link_libraries(vsl_render PUBLIC vsl_gpu vsl_host vsl_scene vsl_shaders)
 
 vsl_layer(app)
 target_link_libraries(vsl_app PUBLIC vsl_render nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools spirv-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libopenexr-dev
+  libembree-dev libnanoflann-dev libtbb-dev
   libgtest-dev
 )
 

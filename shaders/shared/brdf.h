@@ -2,7 +2,9 @@
 // GGX distribution with the height-correlated Smith visibility, Schlick
 // Fresnel, KHR_materials_anisotropy (alpha_t = mix(alpha, 1, strength^2)),
 // KHR_materials_ior and KHR_materials_specular for the dielectric F0.
-// Evaluation only here; sampling and pdfs come with the light tracer.
+// Sampling: a lobe is chosen by its approximate weight, then GGX visible
+// normals (Heitz 2018) for the specular lobe or cosine for the diffuse one;
+// brdf_pdf is the density of that whole procedure (both lobes).
 #ifndef VSL_SHARED_BRDF_H
 #define VSL_SHARED_BRDF_H
 
@@ -108,6 +110,85 @@ VSL_INLINE vec3 brdf_eval(BrdfParams p, Frame f, vec3 w_o, vec3 w_i) {
   vec3 dielectric = mix(diffuse, vec3(specular), f_diel);
   vec3 metal = f_metal * specular;
   return mix(dielectric, metal, p.metallic);
+}
+
+// Smith G1 for direction v in the local frame (tv, bv, nv), nv > 0.
+VSL_INLINE float smith_g1(float tv, float bv, float nv, float at, float ab) {
+  float s = at * at * tv * tv + ab * ab * bv * bv;
+  return 2.0f * nv / (nv + sqrt(nv * nv + s));
+}
+
+VSL_INLINE float max3(vec3 v) { return max(v.x, max(v.y, v.z)); }
+
+// Probability of picking the specular lobe, from the lobes' albedo guesses
+// (Schlick at the view angle for the specular, the base colour for diffuse).
+VSL_INLINE float specular_probability(BrdfParams p, float nv) {
+  float schlick = pow(1.0f - clamp(nv, 0.0f, 1.0f), 5.0f);
+  vec3 fd = p.dielectric_f0 + (vec3(p.dielectric_f90) - p.dielectric_f0) * schlick;
+  float ws = mix(max3(fd), 1.0f, p.metallic);
+  float wd = (1.0f - p.metallic) * (1.0f - max3(fd)) * max3(p.base_color);
+  float total = ws + wd;
+  return total > 0.0f ? ws / total : 1.0f;
+}
+
+// GGX visible normal in the local frame for view vl (vl.z > 0); u in [0,1)^2.
+VSL_INLINE vec3 sample_ggx_vndf(vec3 vl, float at, float ab, vec2 u) {
+  // Stretch to the hemisphere configuration.
+  vec3 vh = normalize(vec3(at * vl.x, ab * vl.y, vl.z));
+  float lensq = vh.x * vh.x + vh.y * vh.y;
+  vec3 t1 = lensq > 1e-14f ? vec3(-vh.y, vh.x, 0.0f) * inversesqrt(lensq) : vec3(1.0f, 0.0f, 0.0f);
+  vec3 t2 = cross(vh, t1);
+  // A point on the projected disk, warped toward the visible half.
+  float r = sqrt(u.x);
+  float phi = 2.0f * float(VSL_PI) * u.y;
+  float p1 = r * cos(phi);
+  float p2 = r * sin(phi);
+  float s = 0.5f * (1.0f + vh.z);
+  p2 = (1.0f - s) * sqrt(max(0.0f, 1.0f - p1 * p1)) + s * p2;
+  vec3 nh = t1 * p1 + t2 * p2 + vh * sqrt(max(0.0f, 1.0f - p1 * p1 - p2 * p2));
+  // Unstretch.
+  return normalize(vec3(at * nh.x, ab * nh.y, max(1e-7f, nh.z)));
+}
+
+// Density over directions of brdf_sample, for unit w_o and w_i.
+VSL_INLINE float brdf_pdf(BrdfParams p, Frame f, vec3 w_o, vec3 w_i) {
+  float nv = dot(f.n, w_o);
+  float nl = dot(f.n, w_i);
+  if (nv <= 0.0f || nl <= 0.0f) return 0.0f;
+  float ps = specular_probability(p, nv);
+  float pdf = (1.0f - ps) * nl * float(VSL_INV_PI);
+  vec3 h = w_o + w_i;
+  float hl = length(h);
+  if (hl > 1e-12f && ps > 0.0f) {
+    h = h / hl;
+    float d = ggx_d(dot(f.t, h), dot(f.b, h), dot(f.n, h), p.alpha_t, p.alpha_b);
+    float g1 = smith_g1(dot(f.t, w_o), dot(f.b, w_o), nv, p.alpha_t, p.alpha_b);
+    // D_v(h) / (4 w_o.h) with D_v = G1 max(0, w_o.h) D / n.w_o.
+    pdf += ps * g1 * d / (4.0f * nv);
+  }
+  return pdf;
+}
+
+// Samples w_i with density brdf_pdf; u in [0,1)^3 (x picks the lobe). Returns
+// false when the sample falls below the horizon (it then carries no weight).
+VSL_INLINE bool brdf_sample(BrdfParams p, Frame f, vec3 w_o, vec3 u, OUT(vec3) w_i) {
+  float nv = dot(f.n, w_o);
+  w_i = f.n;
+  if (nv <= 0.0f) return false;
+  float ps = specular_probability(p, nv);
+  if (u.x < ps) {
+    vec3 vl = vec3(dot(f.t, w_o), dot(f.b, w_o), nv);
+    vec3 hl = sample_ggx_vndf(vl, p.alpha_t, p.alpha_b, vec2(u.y, u.z));
+    vec3 h = f.t * hl.x + f.b * hl.y + f.n * hl.z;
+    w_i = normalize(2.0f * dot(w_o, h) * h - w_o);
+  } else {
+    // Cosine-weighted hemisphere (Malley).
+    float r = sqrt(u.y);
+    float phi = 2.0f * float(VSL_PI) * u.z;
+    float z = sqrt(max(0.0f, 1.0f - u.y));
+    w_i = normalize(f.t * (r * cos(phi)) + f.b * (r * sin(phi)) + f.n * z);
+  }
+  return dot(f.n, w_i) > 0.0f;
 }
 
 VSL_END

@@ -1,0 +1,55 @@
+// Uniform sampling of the cone of directions that a sphere subtends.
+// METHOD.md section 9: 1 - cos(a) is formed as sin^2(a) / (1 + cos(a)) so
+// that tiny cones keep their solid angle in float32 (never 0, so pdf != Inf).
+#ifndef VSL_SHARED_CONE_H
+#define VSL_SHARED_CONE_H
+
+#include "shared/lang.h"
+
+VSL_BEGIN
+
+// 1 - cos(a) for sin^2(a) in [0, 1], without cancellation.
+VSL_INLINE float cone_one_minus_cos(float sin2_a) {
+  float s2 = clamp(sin2_a, 0.0f, 1.0f);
+  return s2 / (1.0f + sqrt(1.0f - s2));
+}
+
+VSL_INLINE float cone_solid_angle(float sin2_a) {
+  return 2.0f * float(VSL_PI) * cone_one_minus_cos(sin2_a);
+}
+
+// An orthonormal basis (t, b) around unit n (Duff et al. 2017).
+VSL_INLINE void cone_basis(vec3 n, OUT(vec3) t, OUT(vec3) b) {
+  float s = n.z >= 0.0f ? 1.0f : -1.0f;
+  float a = -1.0f / (s + n.z);
+  float k = n.x * n.y * a;
+  t = vec3(1.0f + s * n.x * n.x * a, s * k, -s * n.x);
+  b = vec3(k, s + n.y * n.y * a, -n.y);
+}
+
+// Uniform direction in the cone around unit `axis`; u in [0,1)^2.
+// 1 - cos(theta) = u.x * (1 - cos a) exactly, and sin(theta) from
+// (1 - cos)(1 + cos), so no step cancels.
+VSL_INLINE vec3 cone_sample(vec3 axis, float sin2_a, vec2 u) {
+  float omc = u.x * cone_one_minus_cos(sin2_a);
+  float cos_t = 1.0f - omc;
+  float sin_t = sqrt(max(omc * (2.0f - omc), 0.0f));
+  float phi = 2.0f * float(VSL_PI) * u.y;
+  vec3 t;
+  vec3 b;
+  cone_basis(axis, t, b);
+  return normalize(t * (sin_t * cos(phi)) + b * (sin_t * sin(phi)) + axis * cos_t);
+}
+
+// Whether unit w lies in the cone: 1 - cos(theta) <= 1 - cos(a), compared in
+// the cancellation-free form |w - axis|^2 / 2 = 1 - cos(theta).
+VSL_INLINE bool cone_contains(vec3 axis, float sin2_a, vec3 w) {
+  vec3 d = w - axis;
+  return 0.5f * dot(d, d) <= cone_one_minus_cos(sin2_a);
+}
+
+VSL_INLINE float cone_pdf(float sin2_a) { return 1.0f / cone_solid_angle(sin2_a); }
+
+VSL_END
+
+#endif

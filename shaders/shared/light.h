@@ -1,0 +1,137 @@
+// The virtual light as both sides see it, its emission lobe, and the
+// receiving point: what the VPL and VSL contributions (vpl.h, vsl.h) share.
+#ifndef VSL_SHARED_LIGHT_H
+#define VSL_SHARED_LIGHT_H
+
+#include "shared/brdf.h"
+#include "shared/cone.h"
+#include "shared/lang.h"
+
+VSL_BEGIN
+
+#define VL_SURFACE 0      // reflects Phi by its BRDF (bounce >= 1)
+#define VL_AREA 1         // a point on an area emitter: cosine emission about n
+#define VL_POINT 2        // isotropic
+#define VL_SPOT 3         // glTF cone falloff about n
+#define VL_DIRECTIONAL 4  // parallel light travelling along n
+
+// 128 bytes, std430-compatible (vec4s only); see host/pack_light.cpp.
+struct VslLight {
+  vec4 p_radius;     // xyz position, w VSL radius
+  vec4 n_kind;       // xyz normal / axis / direction, w kind (VL_*)
+  vec4 w_in;         // xyz direction the light arrived from (Surface), w metallic
+  vec4 phi;          // rgb power (W), w roughness
+  vec4 base;         // rgb base colour, w anisotropy strength (Spot: x cos inner, y cos outer)
+  vec4 tangent;      // xyz anisotropy tangent, w anisotropy rotation
+  vec4 specular;     // rgb specular colour, w specular factor
+  vec4 extra;        // x ior, y bitangent sign, z bounce, w directional disk radius
+};
+
+// The receiving point: position, view direction and its BRDF.
+struct Receiver {
+  vec3 x;
+  vec3 w_o;
+  BrdfParams brdf;
+  Frame frame;
+};
+
+VSL_INLINE int light_kind(VslLight L) { return int(L.n_kind.w + 0.5f); }
+
+VSL_INLINE BrdfParams light_brdf(VslLight L) {
+  return make_brdf_params(vec3(L.base), L.w_in.w, L.phi.w, L.base.w, L.extra.x, L.specular.w,
+                          vec3(L.specular));
+}
+
+VSL_INLINE Frame light_frame(VslLight L) {
+  return make_frame(vec3(L.n_kind), vec3(L.tangent), L.extra.y, L.tangent.w);
+}
+
+// glTF spot attenuation t^2, and its normalisation so the lobe is a density
+// of power over directions: integral of t^2 over the sphere.
+VSL_INLINE float spot_attenuation(vec3 axis, float cos_inner, float cos_outer, vec3 w) {
+  float c = dot(axis, w);
+  float t = clamp((c - cos_outer) / max(cos_inner - cos_outer, 1e-6f), 0.0f, 1.0f);
+  return t * t;
+}
+
+VSL_INLINE float spot_integral(float cos_inner, float cos_outer) {
+  return 2.0f * float(VSL_PI) * ((1.0f - cos_inner) + max(cos_inner - cos_outer, 0.0f) / 3.0f);
+}
+
+// The light's emission lobe toward unit w_out (away from p): radiance-like
+// factor f_p(w_in, w_out) cos_p for surface lights, and the emission pattern
+// normalised to integrate to 1 for the sources (so Phi times it is the
+// radiant intensity). diffuse_only keeps only the Lambert part of a surface
+// light's BRDF (the practical instant-radiosity approximation).
+VSL_INLINE vec3 emission_lobe(VslLight L, vec3 w_out, bool diffuse_only) {
+  int kind = light_kind(L);
+  vec3 n = vec3(L.n_kind);
+  float c = dot(n, w_out);
+  if (kind == VL_SURFACE) {
+    if (c <= 0.0f) return vec3(0.0f);
+    BrdfParams bp = light_brdf(L);
+    if (diffuse_only) return bp.base_color * ((1.0f - bp.metallic) * float(VSL_INV_PI) * c);
+    return brdf_eval(bp, light_frame(L), vec3(L.w_in), w_out) * c;
+  }
+  if (kind == VL_AREA) return vec3(max(c, 0.0f) * float(VSL_INV_PI));
+  if (kind == VL_POINT) return vec3(0.25f * float(VSL_INV_PI));
+  if (kind == VL_SPOT)
+    return vec3(spot_attenuation(n, L.base.x, L.base.y, w_out) / spot_integral(L.base.x, L.base.y));
+  return vec3(0.0f);  // directional lights have no point lobe
+}
+
+// Density over directions of emission_sample, and the sampler itself.
+VSL_INLINE float emission_pdf(VslLight L, vec3 w_out) {
+  int kind = light_kind(L);
+  vec3 n = vec3(L.n_kind);
+  if (kind == VL_SURFACE) return brdf_pdf(light_brdf(L), light_frame(L), vec3(L.w_in), w_out);
+  if (kind == VL_AREA) return max(dot(n, w_out), 0.0f) * float(VSL_INV_PI);
+  if (kind == VL_POINT) return 0.25f * float(VSL_INV_PI);
+  if (kind == VL_SPOT) {
+    float s2 = 1.0f - L.base.y * L.base.y;  // sin^2 of the outer angle
+    return cone_contains(n, s2, w_out) && L.base.y > 0.0f ? cone_pdf(s2) : 0.0f;
+  }
+  return 0.0f;
+}
+
+VSL_INLINE bool emission_sample(VslLight L, vec3 u, OUT(vec3) w_out) {
+  int kind = light_kind(L);
+  vec3 n = vec3(L.n_kind);
+  w_out = n;
+  if (kind == VL_SURFACE) return brdf_sample(light_brdf(L), light_frame(L), vec3(L.w_in), u, w_out);
+  if (kind == VL_AREA) {
+    vec3 t;
+    vec3 b;
+    cone_basis(n, t, b);
+    float r = sqrt(u.y);
+    float phi = 2.0f * float(VSL_PI) * u.z;
+    w_out = normalize(t * (r * cos(phi)) + b * (r * sin(phi)) + n * sqrt(max(0.0f, 1.0f - u.y)));
+    return true;
+  }
+  if (kind == VL_POINT) {
+    float z = 1.0f - 2.0f * u.y;
+    float r = sqrt(max(0.0f, 1.0f - z * z));
+    float phi = 2.0f * float(VSL_PI) * u.z;
+    w_out = vec3(r * cos(phi), r * sin(phi), z);
+    return true;
+  }
+  if (kind == VL_SPOT && L.base.y > 0.0f) {
+    w_out = cone_sample(n, 1.0f - L.base.y * L.base.y, vec2(u.y, u.z));
+    return true;
+  }
+  return false;
+}
+
+// The integrand of both estimators for direction w from x toward the light:
+// F(w) = f_x(w_o, w) cos_x * lobe_p(-w).
+VSL_INLINE vec3 light_integrand(Receiver r, VslLight L, vec3 w, bool diffuse_only) {
+  float cx = dot(r.frame.n, w);
+  if (cx <= 0.0f) return vec3(0.0f);
+  vec3 lobe = emission_lobe(L, -w, diffuse_only);
+  if (lobe.x <= 0.0f && lobe.y <= 0.0f && lobe.z <= 0.0f) return vec3(0.0f);
+  return brdf_eval(r.brdf, r.frame, r.w_o, w) * cx * lobe;
+}
+
+VSL_END
+
+#endif

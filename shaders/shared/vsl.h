@@ -1,0 +1,104 @@
+// The virtual spherical light (METHOD.md sections 2 and 3): Phi spread over
+// a sphere of radius r about p, integrated over the cone it subtends from x,
+//   L = Phi / (pi r^2) * Integral_cone F(w) dw,   F = f_x cos_x * lobe_p(-w),
+// estimated with three strategies (cone, BRDF at x, lobe at p) combined by
+// the balance heuristic, one sample of each per iteration.
+#ifndef VSL_SHARED_VSL_H
+#define VSL_SHARED_VSL_H
+
+#include "shared/random.h"
+#include "shared/vpl.h"
+
+VSL_BEGIN
+
+// Below this sin^2(a) (d/r above ~1e3) the cone is so small that F is
+// constant over it to far better than float noise: the integral is
+// F(w_c) * Omega, evaluated exactly instead of sampled.
+#define VSL_FAR_SIN2 1e-6
+// Hard cap on iterations per (point, light): bounds the shader's loop.
+#define VSL_MAX_SAMPLES 64
+
+// The cone from x toward the light's sphere: axis, sin^2(a). Inside the
+// sphere (d <= r) it is the hemisphere about the axis (sin^2 = 1), which keeps
+// the result continuous across d = r. At d = 0 the axis is the normal.
+VSL_INLINE float vsl_cone(Receiver r, VslLight L, OUT(vec3) axis) {
+  vec3 d = vec3(L.p_radius) - r.x;
+  float d2 = dot(d, d);
+  float r2 = L.p_radius.w * L.p_radius.w;
+  if (d2 <= 1e-30f * max(r2, 1e-30f)) {
+    axis = r.frame.n;
+    return 1.0f;
+  }
+  axis = d * inversesqrt(d2);
+  return d2 <= r2 ? 1.0f : r2 / d2;
+}
+
+// GGX lobe width as a solid angle, ~4 pi alpha^2, capped at the hemisphere;
+// a mostly diffuse surface counts as the hemisphere.
+VSL_INLINE float lobe_solid_angle(BrdfParams b, float n_dot_v) {
+  if (specular_probability(b, n_dot_v) < 0.25f) return 2.0f * float(VSL_PI);
+  float a2 = b.alpha_t * b.alpha_b;
+  return clamp(4.0f * float(VSL_PI) * a2, 1e-8f, 2.0f * float(VSL_PI));
+}
+
+// Iterations for a cone of solid angle omega: 1 when the cone is narrower
+// than both lobes, growing with the square root of how many lobe-widths fit
+// in it, times the user's multiplier, at most VSL_MAX_SAMPLES.
+VSL_INLINE uint vsl_sample_count(Receiver r, VslLight L, float sin2_a, float multiplier) {
+  float omega = cone_solid_angle(sin2_a);
+  float lobe = lobe_solid_angle(r.brdf, dot(r.frame.n, r.w_o));
+  if (light_kind(L) == VL_SURFACE)
+    lobe = min(lobe, lobe_solid_angle(light_brdf(L), max(dot(vec3(L.n_kind), vec3(L.w_in)), 0.0f)));
+  float n = multiplier * (1.0f + 2.0f * sqrt(omega / lobe));
+  return uint(clamp(ceil(n), 1.0f, float(VSL_MAX_SAMPLES)));
+}
+
+// Balance-heuristic weight denominator for a direction already in the cone.
+VSL_INLINE float vsl_pdf_sum(Receiver r, VslLight L, vec3 w, float pdf_cone) {
+  return pdf_cone + brdf_pdf(r.brdf, r.frame, r.w_o, w) + emission_pdf(L, -w);
+}
+
+// The VSL contribution without visibility. `samples` iterations (see
+// vsl_sample_count); `stream` selects the deterministic sample sequence (the
+// caller hashes pixel, light and seed into it).
+VSL_INLINE vec3 vsl_contribution(Receiver r, VslLight L, uint samples, uint stream) {
+  if (light_kind(L) == VL_DIRECTIONAL) return vpl_contribution(r, L, false, 0.0f);
+  float radius = L.p_radius.w;
+  vec3 axis;
+  float sin2 = vsl_cone(r, L, axis);
+  // r = 0 is the VPL itself.
+  if (!(radius > 0.0f)) return vpl_contribution(r, L, false, 0.0f);
+  vec3 phi = vec3(L.phi);
+  float norm = 1.0f / (float(VSL_PI) * radius * radius);
+  float omega = cone_solid_angle(sin2);
+  if (sin2 <= float(VSL_FAR_SIN2)) return phi * norm * omega * light_integrand(r, L, axis, false);
+
+  float pdf_cone = 1.0f / omega;
+  vec3 off_c = hash_unit3(stream);
+  vec3 off_x = hash_unit3(stream ^ 0x68bc21ebu);
+  vec3 off_p = hash_unit3(stream ^ 0x02e5be93u);
+  vec3 sum = vec3(0.0f);
+  for (uint k = 0u; k < samples; ++k) {
+    // 1. Uniform in the cone.
+    vec3 w = cone_sample(axis, sin2, vec2(r3_point(k, off_c)));
+    vec3 f = light_integrand(r, L, w, false);
+    if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, L, w, pdf_cone);
+    // 2. The receiver's BRDF, rejected outside the cone.
+    if (brdf_sample(r.brdf, r.frame, r.w_o, r3_point(k, off_x), w) && cone_contains(axis, sin2, w)) {
+      f = light_integrand(r, L, w, false);
+      if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, L, w, pdf_cone);
+    }
+    // 3. The light's lobe, reversed, rejected outside the cone.
+    vec3 w_out;
+    if (emission_sample(L, r3_point(k, off_p), w_out) && cone_contains(axis, sin2, -w_out)) {
+      w = -w_out;
+      f = light_integrand(r, L, w, false);
+      if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, L, w, pdf_cone);
+    }
+  }
+  return phi * norm * sum / float(max(samples, 1u));
+}
+
+VSL_END
+
+#endif

@@ -1,0 +1,49 @@
+#include "host/pack_light.h"
+
+namespace vsl {
+
+shader::VslLight pack_light(const VirtualLight& vl, const Scene& scene) {
+  shader::VslLight L{};
+  int kind = VL_SURFACE;
+  switch (vl.kind) {
+    case LightKind::Surface: kind = VL_SURFACE; break;
+    case LightKind::AreaSample: kind = VL_AREA; break;
+    case LightKind::Point: kind = VL_POINT; break;
+    case LightKind::Spot: kind = VL_SPOT; break;
+    case LightKind::Directional: kind = VL_DIRECTIONAL; break;
+  }
+  L.p_radius = glm::vec4(vl.p, vl.radius);
+  L.n_kind = glm::vec4(vl.n, float(kind));
+  L.phi = glm::vec4(vl.phi, 1.0f);
+  L.extra = glm::vec4(1.5f, 1.0f, float(vl.bounce), 0.0f);
+  if (vl.kind == LightKind::Surface && vl.material >= 0) {
+    const Material& m = scene.materials[std::size_t(vl.material)];
+    L.w_in = glm::vec4(vl.w_in, m.metallic);
+    L.phi.w = m.roughness;
+    L.base = glm::vec4(vl.base_color, m.anisotropy_strength);
+    L.tangent = glm::vec4(glm::vec3(vl.tangent), m.anisotropy_rotation);
+    L.specular = glm::vec4(m.specular_color, m.specular);
+    L.extra.x = m.ior;
+    L.extra.y = vl.tangent.w < 0.0f ? -1.0f : 1.0f;
+  } else if (vl.kind == LightKind::Spot) {
+    L.base = glm::vec4(vl.spot_cos.x, vl.spot_cos.y, 0.0f, 0.0f);
+  } else if (vl.kind == LightKind::Directional) {
+    L.extra.w = 1.01f * scene.bounds.radius();  // the emitting disk, as the light tracer uses
+  }
+  return L;
+}
+
+shader::Receiver make_receiver(const Scene& scene, int material, glm::vec3 base_color, glm::vec3 x,
+                               glm::vec3 n, glm::vec4 tangent, glm::vec3 w_o) {
+  const Material& m = scene.materials[std::size_t(material)];
+  shader::Receiver r;
+  r.x = x;
+  r.w_o = w_o;
+  r.brdf = shader::make_brdf_params(base_color, m.metallic, m.roughness, m.anisotropy_strength, m.ior,
+                                    m.specular, m.specular_color);
+  r.frame = shader::make_frame(n, glm::vec3(tangent), tangent.w < 0.0f ? -1.0f : 1.0f,
+                               m.anisotropy_rotation);
+  return r;
+}
+
+}  // namespace vsl
