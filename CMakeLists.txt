@@ -35,6 +35,7 @@ include(third_party/version.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(src)
+add_subdirectory(bench)
 if(VSL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
