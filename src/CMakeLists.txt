@@ -27,7 +27,7 @@ vsl_layer(render)
 target_link_libraries(vsl_render PUBLIC vsl_gpu vsl_host vsl_scene vsl_shaders)
 
 vsl_layer(app)
-target_link_libraries(vsl_app PUBLIC vsl_render nlohmann_json::nlohmann_json)
+target_link_libraries(vsl_app PUBLIC vsl_render vsl_host nlohmann_json::nlohmann_json)
 add_dependencies(vsl_app vsl_version)
 
 add_executable(vsl app/main.cpp)

@@ -8,6 +8,7 @@ namespace vsl {
 
 int cmd_render(const Options& o);
 int cmd_devices(const Options& o);
+int cmd_lights(const Options& o);
 
 // 0 when the validation layer was quiet, else prints the count and returns 3.
 int validation_status(int messages);

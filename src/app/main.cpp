@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (o.command == "devices") return vsl::cmd_devices(o);
+    if (o.command == "lights") return vsl::cmd_lights(o);
     return vsl::cmd_render(o);
   } catch (const vsl::Error& e) {
     std::fprintf(stderr, "vsl: error: %s\n", e.what());

@@ -68,6 +68,19 @@ std::string usage(const std::string& command) {
         "  --validate           enable the Khronos validation layer; fail on any message\n"
         "  --quiet              no progress on stderr\n"
         "  -h, --help           this help\n";
+  if (command == "lights")
+    return
+        "usage: vsl lights [SCENE] [options]\n"
+        "  Traces light paths into virtual lights, sizes each by its k nearest\n"
+        "  neighbours, and prints a summary (power per bounce, radii).\n"
+        "\n"
+        "  --lights N           target number of virtual lights (default 10000)\n"
+        "  --seed S             random seed (default 1)\n"
+        "  --radius-k K         radius from the K-th nearest light (default 10)\n"
+        "  --radius-scale S     radius = S * that distance (default 1)\n"
+        "  --radius-constant F  constant radius F * scene bounding radius instead\n"
+        "  --json FILE          write the summary as JSON\n"
+        "  --quiet              no progress on stderr\n";
   if (command == "devices")
     return "usage: vsl devices\n  Lists the Vulkan devices and their indices for --device.\n";
   return
@@ -76,6 +89,7 @@ std::string usage(const std::string& command) {
       "\n"
       "commands:\n"
       "  render    render a scene headless to EXR and PNG\n"
+      "  lights    trace virtual lights and summarise them\n"
       "  devices   list Vulkan devices\n"
       "  help      this help; 'vsl help render' for a command's options\n"
       "  version   print the version\n";
@@ -92,7 +106,7 @@ Options parse_options(int argc, const char* const* argv) {
     if (argc > 2) o.scene = argv[2];
     return o;
   }
-  if (o.command != "render" && o.command != "devices" && o.command != "version")
+  if (o.command != "render" && o.command != "lights" && o.command != "devices" && o.command != "version")
     fail("unknown command '", o.command, "' (try 'vsl help')");
 
   bool have_scene = false;
@@ -115,9 +129,14 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--shadow-res") r.shadow_resolution = int(parse_int(a, value(), 16, 16384));
     else if (a == "--exposure") o.exposure = parse_float(a, value(), -64.0, 64.0);
     else if (a == "--validate") o.validate = true;
+    else if (a == "--lights") o.lights = std::uint64_t(parse_int(a, value(), 1, 100000000));
+    else if (a == "--radius-k") o.radius_k = int(parse_int(a, value(), 1, 1000));
+    else if (a == "--radius-scale") o.radius_scale = parse_float(a, value(), 1e-6, 1e6);
+    else if (a == "--radius-constant") o.radius_constant = parse_float(a, value(), 1e-9, 10.0);
+    else if (a == "--json") o.json = value();
     else if (a == "--quiet" || a == "-q") r.quiet = true;
     else if (!a.empty() && a[0] == '-') fail("unknown option '", a, "' (try 'vsl help ", o.command, "')");
-    else if (o.command == "render" && !have_scene) { o.scene = a; have_scene = true; }
+    else if ((o.command == "render" || o.command == "lights") && !have_scene) { o.scene = a; have_scene = true; }
     else fail("unexpected argument '", a, "'");
   }
   if (o.command == "render" && !o.help) {

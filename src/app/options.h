@@ -21,6 +21,12 @@ struct Options {
   bool validate = false;
   bool help = false;
   RenderSettings render;
+  // Virtual lights (vsl lights; later render --method vsl).
+  std::uint64_t lights = 10000;  // --lights: target count of virtual lights
+  int radius_k = 10;             // --radius-k
+  float radius_scale = 1.0f;     // --radius-scale
+  float radius_constant = 0.0f;  // --radius-constant F: F * scene radius; 0 = k-NN
+  std::string json;              // --json
   std::vector<std::string> args;  // the command line as given, for metadata
 };
 

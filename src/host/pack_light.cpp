@@ -28,7 +28,7 @@ shader::VslLight pack_light(const VirtualLight& vl, const Scene& scene) {
   } else if (vl.kind == LightKind::Spot) {
     L.base = glm::vec4(vl.spot_cos.x, vl.spot_cos.y, 0.0f, 0.0f);
   } else if (vl.kind == LightKind::Directional) {
-    L.extra.w = 1.01f * scene.bounds.radius();  // the emitting disk, as the light tracer uses
+    L.extra.w = scene.bounds.radius();  // the emitting disk (host/light_sources.cpp)
   }
   return L;
 }

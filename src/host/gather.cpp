@@ -1,0 +1,64 @@
+#include "host/gather.h"
+
+#include <cmath>
+
+#include "shared/random.h"
+#include "shared/vsl.h"
+
+namespace vsl {
+
+std::uint32_t light_stream(std::uint32_t point, std::uint32_t light, std::uint32_t seed) {
+  return shader::hash_combine(shader::hash_combine(point, light), seed);
+}
+
+bool light_visible(const RayScene& rays, glm::vec3 x, glm::vec3 ng, const shader::VslLight& L,
+                   float scene_magnitude) {
+  const int kind = shader::light_kind(L);
+  if (kind == VL_DIRECTIONAL) {
+    const glm::vec3 w = -glm::vec3(L.n_kind);
+    if (glm::dot(w, ng) <= 0.0f) return false;
+    return !rays.occluded(offset_ray_origin(x, ng, scene_magnitude), w, 1e30f);
+  }
+  const glm::vec3 p(L.p_radius);
+  glm::vec3 to = p - x;
+  const float side = glm::dot(to, ng);
+  const glm::vec3 o = offset_ray_origin(x, side >= 0.0f ? ng : -ng, scene_magnitude);
+  // Surface and area lights sit on geometry: lift them off it, toward x.
+  glm::vec3 q = p;
+  if (kind == VL_SURFACE || kind == VL_AREA) {
+    const glm::vec3 n(L.n_kind);
+    q = offset_ray_origin(p, glm::dot(n, o - p) >= 0.0f ? n : -n, scene_magnitude);
+  }
+  to = q - o;
+  const float d = glm::length(to);
+  if (!(d > 0.0f)) return true;
+  return !rays.occluded(o, to / d, d);
+}
+
+glm::dvec3 gather(const RayScene& rays, const std::vector<shader::VslLight>& lights,
+                  const shader::Receiver& r, glm::vec3 ng, std::uint32_t point,
+                  const GatherOptions& opt, float scene_magnitude) {
+  glm::dvec3 sum(0.0);
+  for (std::uint32_t j = 0; j < lights.size(); ++j) {
+    const shader::VslLight& L = lights[j];
+    if (opt.indirect_only && L.extra.z < 0.5f) continue;
+    glm::vec3 c(0.0f);
+    switch (opt.method) {
+      case GatherMethod::Vsl: {
+        glm::vec3 axis;
+        const float sin2 = shader::vsl_cone(r, L, axis);
+        const uint32_t m = shader::vsl_sample_count(r, L, sin2, opt.sample_multiplier);
+        c = shader::vsl_contribution(r, L, m, light_stream(point, j, opt.seed));
+        break;
+      }
+      case GatherMethod::Vpl: c = shader::vpl_contribution(r, L, false, 0.0f); break;
+      case GatherMethod::VplClamped: c = shader::vpl_contribution(r, L, true, opt.clamp); break;
+    }
+    if (c.x <= 0.0f && c.y <= 0.0f && c.z <= 0.0f) continue;
+    if (!light_visible(rays, r.x, ng, L, scene_magnitude)) continue;
+    sum += glm::dvec3(c);
+  }
+  return sum;
+}
+
+}  // namespace vsl

@@ -1,0 +1,56 @@
+// Light tracing (METHOD.md section 6): paths from the real sources, in
+// proportion to their power, leave a virtual light at the source (bounce 0)
+// and at every surface vertex that can reflect (bounce >= 1).
+//
+// Power: path i starts at source s, chosen with probability P_s (luminance
+// of its RGB power over the total), carrying Phi = power_s / (P_s * P), P
+// the number of paths. The sum of all bounce-0 records then estimates the
+// emitted power without bias (exactly when the sources share one colour),
+// and a bounce-k record carries the power that arrives there by that path.
+//
+// Transport choices (written down where they are made, in light_tracer.cpp):
+//   - every surface reflects on both sides (glTF culls back faces of
+//     single-sided materials when rendering, but light still arrives there);
+//     normals are turned toward the side the light arrived from;
+//   - no virtual light on a perfect mirror (metallic >= 1, roughness <= 0.02),
+//     the path continues through it;
+//   - continuation by brdf_sample, throughput *= f cos / pdf with cos about
+//     the record's normal (no adjoint shading-normal correction); a direction
+//     below the geometric surface ends the path;
+//   - Russian roulette from bounce 2 on, survival min(1, max_c beta_c / Phi_c);
+//   - at most max_depth bounces (records have bounce <= max_depth).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "host/ray_scene.h"
+#include "host/virtual_light.h"
+#include "scene/scene.h"
+
+namespace vsl {
+
+struct LightTraceOptions {
+  std::uint64_t target_lights = 10000;  // stop after the first path that reaches it
+  std::uint64_t seed = 1;
+  int max_depth = 8;  // bounces after leaving the source
+  int threads = 0;    // 0 = all cores; the output does not depend on it
+};
+
+struct LightSet {
+  std::vector<VirtualLight> lights;  // path 0's records, then path 1's, ...
+  glm::dvec3 emitted_power{0.0};     // sum of every source's RGB power (W)
+  std::uint64_t paths = 0;           // P, the smallest count with lights >= target
+};
+
+// Deterministic: path i draws from Pcg32(seed, i) only, so for one seed the
+// records (and their order) are the same for every thread count. Throws
+// vsl::Error for a negative max_depth. No emitting source: no lights.
+LightSet trace_lights(const RayScene& rays, const Scene& scene, const LightTraceOptions& options);
+
+// A perfect mirror hosts no virtual light (its BRDF is a delta).
+inline bool is_perfect_mirror(const Material& m) { return m.metallic >= 1.0f && m.roughness <= 0.02f; }
+
+}  // namespace vsl
