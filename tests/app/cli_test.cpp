@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/image.h"
 #include "support/process.h"
 
@@ -144,4 +146,40 @@ TEST_F(Cli, MalformedCorpusLeavesNoOutput) {
     ++cases;
   }
   EXPECT_GE(cases, 60);
+}
+
+// vsl lights: the summary keys, and the power bookkeeping they expose. The
+// shipped box has one emitter colour, so every path leaves with the same Phi
+// and the bounce-0 records sum to the emitted power exactly.
+TEST_F(Cli, LightsWritesTheSummary) {
+  const std::string json = path("l.json");
+  const auto r = run_vsl("lights cornell-glossy --lights 10000 --seed 3 --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("virtual lights"), std::string::npos);
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* key : {"count", "emitted_power", "by_bounce", "radius", "seconds"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_GE(j["count"].get<long>(), 10000);
+  std::size_t total = 0;
+  for (const auto& b : j["by_bounce"]) total += b["count"].get<std::size_t>();
+  EXPECT_EQ(total, j["count"].get<std::size_t>());
+  const auto& b0 = j["by_bounce"][0];
+  EXPECT_EQ(b0["bounce"].get<int>(), 0);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(b0["power"][c].get<double>(), j["emitted_power"][c].get<double>(), 1e-6 * j["emitted_power"][c].get<double>());
+  // The box is open at the front: the first hits get less than was emitted.
+  EXPECT_LT(j["by_bounce"][1]["power"][0].get<double>(), j["emitted_power"][0].get<double>());
+  const auto& rad = j["radius"];
+  EXPECT_LE(rad["min"].get<double>(), rad["median"].get<double>());
+  EXPECT_LE(rad["median"].get<double>(), rad["max"].get<double>());
+  EXPECT_GT(rad["min"].get<double>(), 0.0);
+}
+
+TEST_F(Cli, LightsBadFlags) {
+  expect_one_line_error(run_vsl("lights --lights 0"), "--lights");
+  expect_one_line_error(run_vsl("lights --radius-k -2"), "--radius-k");
+  expect_one_line_error(run_vsl("lights --radius-scale nan"), "--radius-scale");
+  expect_one_line_error(run_vsl("lights --json /nonexistent-dir/l.json"), "/nonexistent-dir/l.json");
+  expect_one_line_error(run_vsl("lights no-such-scene"), "unknown scene");
+  EXPECT_TRUE(empty_dir());
 }
