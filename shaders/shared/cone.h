@@ -27,25 +27,39 @@ VSL_INLINE void cone_basis(vec3 n, OUT(vec3) t, OUT(vec3) b) {
   b = vec3(k, s + n.y * n.y * a, -n.y);
 }
 
+// Whether unit w lies in the cone: 1 - cos(theta) <= 1 - cos(a), compared in
+// the cancellation-free form |w - axis|^2 / 2 = 1 - cos(theta).
+VSL_INLINE bool cone_contains(vec3 axis, float sin2_a, vec3 w) {
+  vec3 d = w - axis;
+  return 0.5f * dot(d, d) <= cone_one_minus_cos(sin2_a);
+}
+
 // Uniform direction in the cone around unit `axis`; u in [0,1)^2.
 // 1 - cos(theta) = u.x * (1 - cos a) exactly, and sin(theta) from
-// (1 - cos)(1 + cos), so no step cancels.
+// (1 - cos)(1 + cos), so no step cancels. Every result satisfies
+// cone_contains (the MIS in vsl.h relies on the two agreeing).
 VSL_INLINE vec3 cone_sample(vec3 axis, float sin2_a, vec2 u) {
-  float omc = u.x * cone_one_minus_cos(sin2_a);
+  float omc_a = cone_one_minus_cos(sin2_a);
+  float omc = u.x * omc_a;
   float cos_t = 1.0f - omc;
   float sin_t = sqrt(max(omc * (2.0f - omc), 0.0f));
   float phi = 2.0f * float(VSL_PI) * u.y;
   vec3 t;
   vec3 b;
   cone_basis(axis, t, b);
-  return normalize(t * (sin_t * cos(phi)) + b * (sin_t * sin(phi)) + axis * cos_t);
-}
-
-// Whether unit w lies in the cone: 1 - cos(theta) <= 1 - cos(a), compared in
-// the cancellation-free form |w - axis|^2 / 2 = 1 - cos(theta).
-VSL_INLINE bool cone_contains(vec3 axis, float sin2_a, vec3 w) {
-  vec3 d = w - axis;
-  return 0.5f * dot(d, d) <= cone_one_minus_cos(sin2_a);
+  vec3 w = normalize(t * (sin_t * cos(phi)) + b * (sin_t * sin(phi)) + axis * cos_t);
+  // float32 rounding of w (~6e-8 per component) can put a sample at the rim
+  // up to ~1e-7 sqrt(1 - cos a) (plus ~4e-7 relative) outside the cone in
+  // 1 - cos(theta). Such a sample (about 1e-5 of them for sin^2 a = 1e-6)
+  // moves toward the axis by a fraction that shrinks 1 - cos(theta) several
+  // times that much, or onto the axis in a cone narrower than float32
+  // resolves.
+  if (!cone_contains(axis, sin2_a, w)) {
+    float lambda = min(1.0f, 4e-6f + 4e-7f * inversesqrt(max(omc_a, 1e-30f)));
+    w = normalize(mix(w, axis, lambda));
+    if (!cone_contains(axis, sin2_a, w)) w = axis;
+  }
+  return w;
 }
 
 VSL_INLINE float cone_pdf(float sin2_a) { return 1.0f / cone_solid_angle(sin2_a); }
