@@ -112,6 +112,18 @@ VSL_INLINE vec3 brdf_eval(BrdfParams p, Frame f, vec3 w_o, vec3 w_i) {
   return mix(dielectric, metal, p.metallic);
 }
 
+// The diffuse part of brdf_eval alone: (1 - metallic)(1 - F) base / pi, the
+// Lambert term as it appears inside the full BRDF, so it never exceeds it.
+VSL_INLINE vec3 brdf_eval_diffuse(BrdfParams p, Frame f, vec3 w_o, vec3 w_i) {
+  if (dot(f.n, w_i) <= 0.0f || dot(f.n, w_o) <= 0.0f) return vec3(0.0f);
+  vec3 h = w_o + w_i;
+  float hl = length(h);
+  float vh = hl > 1e-12f ? clamp(dot(w_o, h / hl), 0.0f, 1.0f) : 0.0f;
+  float schlick = pow(1.0f - vh, 5.0f);
+  vec3 f_diel = p.dielectric_f0 + (vec3(p.dielectric_f90) - p.dielectric_f0) * schlick;
+  return (vec3(1.0f) - f_diel) * p.base_color * ((1.0f - p.metallic) * float(VSL_INV_PI));
+}
+
 // Smith G1 for direction v in the local frame (tv, bv, nv), nv > 0.
 VSL_INLINE float smith_g1(float tv, float bv, float nv, float at, float ab) {
   float s = at * at * tv * tv + ab * ab * bv * bv;

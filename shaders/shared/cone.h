@@ -50,7 +50,7 @@ VSL_INLINE vec3 cone_sample(vec3 axis, float sin2_a, vec2 u) {
   vec3 w = normalize(t * (sin_t * cos(phi)) + b * (sin_t * sin(phi)) + axis * cos_t);
   // float32 rounding of w (~6e-8 per component) can put a sample at the rim
   // up to ~1e-7 sqrt(1 - cos a) (plus ~4e-7 relative) outside the cone in
-  // 1 - cos(theta). Such a sample (about 1e-5 of them for sin^2 a = 1e-6)
+  // 1 - cos(theta). Such a sample (~2e-5 of them for sin^2 a = 1e-6)
   // moves toward the axis by a fraction that shrinks 1 - cos(theta) several
   // times that much, or onto the axis in a cone narrower than float32
   // resolves.

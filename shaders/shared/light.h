@@ -62,7 +62,8 @@ VSL_INLINE float spot_integral(float cos_inner, float cos_outer) {
 // factor f_p(w_in, w_out) cos_p for surface lights, and the emission pattern
 // normalised to integrate to 1 for the sources (so Phi times it is the
 // radiant intensity). diffuse_only keeps only the Lambert part of a surface
-// light's BRDF (the practical instant-radiosity approximation).
+// light's BRDF (the practical instant-radiosity approximation), as it is
+// weighted inside the full BRDF, so the diffuse-only lobe is never larger.
 VSL_INLINE vec3 emission_lobe(VslLight L, vec3 w_out, bool diffuse_only) {
   int kind = light_kind(L);
   vec3 n = vec3(L.n_kind);
@@ -70,7 +71,7 @@ VSL_INLINE vec3 emission_lobe(VslLight L, vec3 w_out, bool diffuse_only) {
   if (kind == VL_SURFACE) {
     if (c <= 0.0f) return vec3(0.0f);
     BrdfParams bp = light_brdf(L);
-    if (diffuse_only) return bp.base_color * ((1.0f - bp.metallic) * float(VSL_INV_PI) * c);
+    if (diffuse_only) return brdf_eval_diffuse(bp, light_frame(L), vec3(L.w_in), w_out) * c;
     return brdf_eval(bp, light_frame(L), vec3(L.w_in), w_out) * c;
   }
   if (kind == VL_AREA) return vec3(max(c, 0.0f) * float(VSL_INV_PI));

@@ -59,7 +59,26 @@ struct ShadePush {
   uint height;
   uint shadow_resolution;
   float normal_offset;  // shadow normal offset, in shadow-map texels
-  uint pad0;
+  uint seed;            // sample sequences of the VSL estimator
+  float clamp_max;      // vpl-clamped: largest RGB channel per light
+  float vsl_multiplier; // times vsl_sample_count
+  uint pad0, pad1;
+};
+
+// MRCS rows: one row per sampled pixel.
+struct RowPush {
+  vec4 camera;        // xyz camera position
+  vec4 scene;         // xyz bounding-sphere centre, w radius
+  uint row_count;     // rows in the whole matrix
+  uint first_row;     // first row of this batch
+  uint batch_rows;    // rows per shadow batch
+  uint light_count;   // N, columns of the matrix
+  uint shadow_resolution;
+  float normal_offset;
+  uint seed;
+  float clamp_max;
+  float vsl_multiplier;
+  uint pad0, pad1, pad2;
 };
 
 VSL_END
@@ -78,6 +97,19 @@ VSL_END
 #define SHADE_BIND_LIGHTS 7
 #define SHADE_BIND_SHADOW 8
 #define SHADE_BIND_MATERIALS 9
+// Many-light passes: VslLight records at SHADE_BIND_LIGHTS, their shadow
+// maps' GpuLight entries here. For columns, GpuLight.intensity carries x: the
+// MRCS weight, y: the light's index in the full set (its sample stream).
+#define SHADE_BIND_SHADOW_INFO 10
+// Rows: the sampled pixels (uvec2), and the reduced matrix (vec4 per entry).
+#define ROWS_BIND_PIXELS 11
+#define ROWS_BIND_MATRIX 12
+#define ROWS_BIND_ROW_LIGHTS 13
+
+// Many-light methods (specialization constant METHOD).
+#define METHOD_VSL 0
+#define METHOD_VPL 1
+#define METHOD_VPL_CLAMPED 2
 
 // G-buffer pass bindings.
 #define GBUF_SET_SCENE 0

@@ -8,7 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/image.h"
 #include "gpu/context.h"
-#include "render/renderer.h"
+#include "render/many_light.h"
 #include "scene/builtin.h"
 #include "vsl_version.h"
 
@@ -59,11 +59,12 @@ int cmd_render(const Options& o) {
   apply_validation_env(co);
   Context ctx(co);
   if (!o.render.quiet)
-    std::fprintf(stderr, "vsl: %s: %zu triangles, %zu punctual lights on %s\n", o.scene.c_str(),
-                 scene.triangle_count(), scene.lights.size(), ctx.device_name().c_str());
+    std::fprintf(stderr, "vsl: %s: %zu triangles, %zu punctual lights, method %s on %s\n", o.scene.c_str(),
+                 scene.triangle_count(), scene.lights.size(), method_name(o.render.method),
+                 ctx.device_name().c_str());
 
   const auto t1 = Clock::now();
-  RenderResult r = render_direct(ctx, scene, o.render);
+  RenderResult r = render(ctx, scene, o.render);
   const double t_render = seconds_since(t1);
 
   const std::size_t nonfinite = r.image.count_nonfinite();
@@ -83,20 +84,36 @@ int cmd_render(const Options& o) {
     j["device"] = ctx.device_name();
     j["git_revision"] = VSL_GIT_REVISION;
     j["resolution"] = {{"width", o.render.width}, {"height", o.render.height}};
-    j["settings"] = {{"spp", o.render.spp},
-                     {"seed", o.render.seed},
-                     {"area_samples", o.render.area_samples},
-                     {"shadow_resolution", o.render.shadow_resolution},
+    const RenderSettings& rs = o.render;
+    j["settings"] = {{"method", method_name(rs.method)},
+                     {"spp", rs.spp},
+                     {"seed", rs.seed},
+                     {"lights", rs.lights},
+                     {"rows", rs.rows},
+                     {"cols", rs.cols},
+                     {"radius_k", rs.radius_k},
+                     {"radius_scale", rs.radius_scale},
+                     {"vsl_samples", rs.vsl_samples},
+                     {"clamp", rs.clamp},
+                     {"indirect_only", rs.indirect_only},
+                     {"area_samples", rs.area_samples},
+                     {"shadow_resolution", rs.method == Method::Direct ? rs.shadow_resolution : rs.light_shadow_resolution},
                      {"exposure", o.exposure}};
     j["counts"] = {{"triangles", scene.triangle_count()},
                    {"punctual_lights", scene.lights.size()},
                    {"emissive_triangles", emissive_triangles(scene).size()},
                    {"shadowed_lights", r.stats.lights},
                    {"shadow_maps", r.stats.shadow_maps},
-                   {"batches", r.stats.batches}};
+                   {"batches", r.stats.batches},
+                   {"virtual_lights", r.stats.virtual_lights},
+                   {"rows", r.stats.rows},
+                   {"columns", r.stats.columns}};
     nlohmann::json stages = nlohmann::json::object();
     for (const auto& [name, t] : r.stats.stage_seconds) stages[name] = t;
     j["gpu_seconds"] = stages;
+    nlohmann::json host = nlohmann::json::object();
+    for (const auto& [name, t] : r.stats.host_seconds) host[name] = t;
+    j["host_seconds"] = host;
     j["seconds"] = {{"load", t_load}, {"render", t_render}, {"total", seconds_since(t0)}};
     j["nonfinite_values"] = nonfinite;
     j["validation_messages"] = ctx.validation_messages();

@@ -41,6 +41,14 @@ void parse_res(const std::string& v, int& w, int& h) {
   h = int(parse_int("--res", v.substr(x + 1), 1, 65536));
 }
 
+Method parse_method(const std::string& v) {
+  if (v == "vsl") return Method::Vsl;
+  if (v == "vpl") return Method::Vpl;
+  if (v == "vpl-clamped") return Method::VplClamped;
+  if (v == "direct") return Method::Direct;
+  fail("--method: unknown method '", v, "' (vsl, vpl, vpl-clamped, direct)");
+}
+
 std::string stem(const std::string& scene) {
   std::filesystem::path p(scene);
   return p.stem().string().empty() ? "vsl" : p.stem().string();
@@ -58,10 +66,20 @@ std::string usage(const std::string& command) {
         "  -o FILE              EXR output (default: <scene>.exr)\n"
         "  --png FILE           PNG output (default: the EXR path with .png)\n"
         "  --res WxH            image size in pixels (default 512x512)\n"
+        "  --method M           vsl (default), vpl (glossy emission, no clamp),\n"
+        "                       vpl-clamped (diffuse emission and --clamp), direct\n"
+        "  --lights N           virtual lights to trace (default 10000)\n"
+        "  --rows R             MRCS rows: sampled pixels (default 300)\n"
+        "  --cols C             MRCS columns: representative lights; 0 = all (default 300)\n"
+        "  --radius-k K         VSL radius from the K-th nearest light (default 10)\n"
+        "  --radius-scale S     VSL radius = S * that distance (default 1)\n"
+        "  --vsl-samples M      multiplier of the VSL sample count (default 1)\n"
+        "  --clamp X            vpl-clamped: largest RGB contribution per light (default 0.01)\n"
+        "  --indirect-only      leave out the direct light (bounce-0 lights)\n"
         "  --spp N              jittered samples per pixel (default 1)\n"
         "  --seed S             random seed (default 1)\n"
-        "  --area-samples M     point samples over the area lights (default 64)\n"
-        "  --shadow-res P       shadow-map resolution (default 512)\n"
+        "  --area-samples M     direct: point samples over the area lights (default 64)\n"
+        "  --shadow-res P       shadow-map resolution (default 512 direct, 256 virtual lights)\n"
         "  --exposure EV        PNG exposure in stops (default 0)\n"
         "  --stats FILE         write stage times and counts as JSON\n"
         "  --device NAME|INDEX  Vulkan device (see 'vsl devices'; default: the best GPU)\n"
@@ -126,7 +144,13 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--spp") r.spp = int(parse_int(a, value(), 1, 4096));
     else if (a == "--seed") r.seed = std::uint64_t(parse_int(a, value(), 0, std::numeric_limits<long long>::max()));
     else if (a == "--area-samples") r.area_samples = int(parse_int(a, value(), 0, 1 << 20));
-    else if (a == "--shadow-res") r.shadow_resolution = int(parse_int(a, value(), 16, 16384));
+    else if (a == "--shadow-res") r.shadow_resolution = r.light_shadow_resolution = int(parse_int(a, value(), 16, 16384));
+    else if (a == "--method") r.method = parse_method(value());
+    else if (a == "--rows") r.rows = int(parse_int(a, value(), 1, 4096));
+    else if (a == "--cols") r.cols = int(parse_int(a, value(), 0, 1 << 24));
+    else if (a == "--vsl-samples") r.vsl_samples = parse_float(a, value(), 1e-3, 64.0);
+    else if (a == "--clamp") r.clamp = parse_float(a, value(), 1e-12, 1e12);
+    else if (a == "--indirect-only") r.indirect_only = true;
     else if (a == "--exposure") o.exposure = parse_float(a, value(), -64.0, 64.0);
     else if (a == "--validate") o.validate = true;
     else if (a == "--lights") o.lights = std::uint64_t(parse_int(a, value(), 1, 100000000));
@@ -139,6 +163,10 @@ Options parse_options(int argc, const char* const* argv) {
     else if ((o.command == "render" || o.command == "lights") && !have_scene) { o.scene = a; have_scene = true; }
     else fail("unexpected argument '", a, "'");
   }
+  r.lights = o.lights;
+  r.radius_k = o.radius_k;
+  r.radius_scale = o.radius_scale;
+  r.cluster_seed = r.seed;
   if (o.command == "render" && !o.help) {
     if (o.exr.empty()) o.exr = stem(o.scene) + ".exr";
     if (o.png.empty()) o.png = std::filesystem::path(o.exr).replace_extension(".png").string();

@@ -52,7 +52,12 @@ glm::dvec3 gather(const RayScene& rays, const std::vector<shader::VslLight>& lig
         break;
       }
       case GatherMethod::Vpl: c = shader::vpl_contribution(r, L, false, 0.0f); break;
-      case GatherMethod::VplClamped: c = shader::vpl_contribution(r, L, true, opt.clamp); break;
+      case GatherMethod::VplClamped:
+        // Bounce-0 records are exact direct-light samples: never clamped
+        // (shaders/many_light.glsl does the same).
+        c = L.extra.z < 0.5f ? shader::vpl_contribution(r, L, false, 0.0f)
+                             : shader::vpl_contribution(r, L, true, opt.clamp);
+        break;
     }
     if (c.x <= 0.0f && c.y <= 0.0f && c.z <= 0.0f) continue;
     if (!light_visible(rays, r.x, ng, L, scene_magnitude)) continue;

@@ -1,7 +1,6 @@
 #include "render/renderer.h"
 
 #include <algorithm>
-#include <cstring>
 
 #include "core/error.h"
 #include "core/progress.h"
@@ -10,6 +9,7 @@
 #include "render/camera.h"
 #include "render/gbuffer_pass.h"
 #include "render/lights.h"
+#include "render/readback.h"
 #include "render/shade_pass.h"
 #include "render/shadow_pass.h"
 
@@ -121,25 +121,7 @@ RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSetting
   }
   progress.finish();
 
-  // Readback.
-  Buffer host(ctx, VkDeviceSize(W) * H * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-  ctx.submit_and_wait([&](VkCommandBuffer cb) {
-    transition(cb, accum, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-               VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-               VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {W, H, 1};
-    vkCmdCopyImageToBuffer(cb, accum.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, host.handle(),
-                           1, &region);
-    VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    b.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &b, 0,
-                         nullptr, 0, nullptr);
-  });
-  result.image = Image(int(W), int(H));
-  std::memcpy(result.image.rgba.data(), host.mapped(), std::size_t(W) * H * 16);
+  result.image = read_back(ctx, accum);
   return result;
 }
 

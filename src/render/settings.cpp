@@ -2,6 +2,16 @@
 
 namespace vsl {
 
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::Vsl: return "vsl";
+    case Method::Vpl: return "vpl";
+    case Method::VplClamped: return "vpl-clamped";
+    case Method::Direct: return "direct";
+  }
+  return "?";
+}
+
 void RenderStats::add_time(const std::string& stage, double seconds) {
   for (auto& [name, t] : stage_seconds)
     if (name == stage) { t += seconds; return; }

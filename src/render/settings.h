@@ -8,7 +8,23 @@
 
 namespace vsl {
 
+enum class Method { Vsl, Vpl, VplClamped, Direct };
+
+const char* method_name(Method m);
+
 struct RenderSettings {
+  Method method = Method::Vsl;
+  // Many-light methods (vsl, vpl, vpl-clamped).
+  std::uint64_t lights = 10000;  // virtual lights to trace
+  int rows = 300;                // MRCS rows (sampled pixels)
+  int cols = 300;                // MRCS columns (representatives); 0 = all lights
+  int radius_k = 10;
+  float radius_scale = 1.0f;
+  float vsl_samples = 1.0f;      // multiplier of the VSL sample count
+  float clamp = 0.01f;           // vpl-clamped: largest RGB channel per light
+  bool indirect_only = false;    // drop the bounce-0 (direct) lights
+  int light_shadow_resolution = 256;  // shadow maps of virtual lights and rows
+  std::uint64_t cluster_seed = 1;     // MRCS rows and representatives
   int width = 512;
   int height = 512;
   int spp = 1;                 // jittered G-buffer samples per pixel
@@ -25,6 +41,10 @@ struct RenderStats {
   std::size_t lights = 0;       // shadow-mapped lights (punctual + area samples)
   std::size_t shadow_maps = 0;  // rendered views (cube faces and ortho maps)
   int batches = 0;
+  std::vector<std::pair<std::string, double>> host_seconds;  // CPU stages
+  std::size_t virtual_lights = 0;  // traced (after --indirect-only)
+  std::size_t rows = 0;            // MRCS rows evaluated
+  std::size_t columns = 0;         // lights shaded over the image
   void add_time(const std::string& stage, double seconds);
   double time(const std::string& stage) const;
 };

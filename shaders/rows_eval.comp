@@ -1,0 +1,55 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared/types.h"
+#include "gbuffer_read.glsl"
+#include "many_light.glsl"
+#include "shadow_lookup.glsl"
+
+// MRCS rows, step 2: every light evaluated at each row's point, with the
+// visibility of the light's centre in that row's cube map. Writes the
+// reduced matrix, row-major (row i, light j at i * N + j).
+layout(local_size_x = 64) in;
+
+layout(std430, binding = SHADE_BIND_LIGHTS) readonly buffer Lights { VslLight lights[]; };
+layout(binding = SHADE_BIND_SHADOW) uniform sampler2DArrayShadow shadow_maps;
+layout(std430, binding = ROWS_BIND_PIXELS) readonly buffer Pixels { uvec2 pixels[]; };
+layout(std430, binding = ROWS_BIND_MATRIX) writeonly buffer Matrix { vec4 matrix[]; };
+layout(std430, binding = ROWS_BIND_ROW_LIGHTS) readonly buffer RowLights { GpuLight row_lights[]; };
+
+layout(push_constant) uniform Push { RowPush pc; };
+
+void main() {
+  uint j = gl_GlobalInvocationID.x;
+  uint i = pc.first_row + gl_GlobalInvocationID.y;
+  if (j >= pc.light_count || i >= pc.row_count || gl_GlobalInvocationID.y >= pc.batch_rows) return;
+  uvec2 px = pixels[i];
+  vec3 value = vec3(0.0);
+  Receiver r;
+  vec3 ng;
+  GpuLight row = row_lights[i];
+  if (read_receiver(ivec2(px), pc.camera.xyz, r, ng) && row.intensity.x > 0.5) {
+    VslLight L = lights[j];
+    uint pixel = px.y * uint(imageSize(g_position).x) + px.x;
+    vec3 c = light_contribution(r, L, light_stream(pixel, j, pc.seed), pc.clamp_max, pc.vsl_multiplier);
+    if (c.x > 0.0 || c.y > 0.0 || c.z > 0.0) {
+      float vis;
+      if (light_kind(L) == VL_DIRECTIONAL) {
+        // Parallel light: the row's map sees the scene boundary along -n.
+        vec3 q = row.position.xyz - L.n_kind.xyz * (2.0 * pc.scene.w);
+        vis = shadow_visibility(shadow_maps, row, q, -L.n_kind.xyz, float(pc.shadow_resolution), pc.normal_offset);
+      } else {
+        // The light's centre, lifted off its own surface toward the row point.
+        vec3 n = L.n_kind.xyz;
+        vec3 q = L.p_radius.xyz;
+        if (light_kind(L) == VL_SURFACE || light_kind(L) == VL_AREA)
+          q += (dot(n, row.position.xyz - q) >= 0.0 ? n : -n) * (1e-5 * pc.scene.w);
+        vec3 side = dot(n, row.position.xyz - q) >= 0.0 ? n : -n;
+        vis = shadow_visibility(shadow_maps, row, q, light_kind(L) == VL_POINT || light_kind(L) == VL_SPOT
+                                ? normalize(row.position.xyz - q) : side,
+                                float(pc.shadow_resolution), pc.normal_offset);
+      }
+      value = vis * c;
+    }
+  }
+  matrix[uint(i) * pc.light_count + j] = vec4(value, 0.0);
+}

@@ -1,0 +1,27 @@
+// Shadow-map visibility of a point from a shadow-mapped light (GpuLight):
+// normal offset by the texel footprint, then a 2x2 bilinear-weighted compare
+// filter with textureGather (lavapipe has no linear filtering of D32, so
+// hardware PCF is unavailable).
+#ifndef VSL_SHADOW_LOOKUP_GLSL
+#define VSL_SHADOW_LOOKUP_GLSL
+
+#include "shared/shadow.h"
+
+float shadow_filter(sampler2DArrayShadow maps, ShadowCoord sc, float res) {
+  vec2 t = sc.uv * res - 0.5;
+  vec2 f = fract(t);
+  vec2 centre = (floor(t) + 1.0) / res;
+  vec4 g = textureGather(maps, vec3(centre, sc.layer), sc.depth);
+  // Gather order: (0,1), (1,1), (1,0), (0,0).
+  return mix(mix(g.w, g.z, f.x), mix(g.x, g.y, f.x), f.y);
+}
+
+// x: the point; ng: its geometric normal on the side facing the light;
+// k_offset: the normal offset in texels.
+float shadow_visibility(sampler2DArrayShadow maps, GpuLight L, vec3 x, vec3 ng, float res, float k_offset) {
+  ShadowCoord sc0 = shadow_coord(L, x, res);
+  vec3 x_off = x + ng * (k_offset * sc0.texel_world);
+  return shadow_filter(maps, shadow_coord(L, x_off, res), res);
+}
+
+#endif

@@ -1,0 +1,36 @@
+// A compute shader with its one descriptor set, pipeline layout and push
+// constants: what every compute pass here needs.
+#pragma once
+
+#include <vector>
+
+#include "gpu/handle.h"
+#include "gpu/pipeline.h"
+
+namespace vsl {
+
+class Context;
+
+class Kernel {
+ public:
+  struct Binding {
+    uint32_t binding;
+    VkDescriptorType type;
+  };
+  Kernel(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::vector<Binding>& bindings,
+         uint32_t push_bytes, Specialization* spec = nullptr);
+
+  // Descriptor writes for the kernel's set; flush() them before dispatching.
+  DescriptorWriter writer() const { return DescriptorWriter(set_); }
+  void dispatch(VkCommandBuffer cb, const void* push, uint32_t gx, uint32_t gy = 1, uint32_t gz = 1) const;
+
+ private:
+  uint32_t push_bytes_;
+  DescriptorSetLayout set_layout_;
+  DescriptorPool pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  PipelineLayout layout_;
+  PipelineHandle pipeline_;
+};
+
+}  // namespace vsl

@@ -1,0 +1,29 @@
+#include "render/columns.h"
+
+#include <algorithm>
+
+namespace vsl {
+
+GpuLight shadow_entry(const shader::VslLight& L, const Scene& scene, float weight, std::uint32_t index) {
+  GpuLight g{};
+  const float R = std::max(scene.bounds.radius(), 1e-6f);
+  const int kind = shader::light_kind(L);
+  if (kind == VL_DIRECTIONAL) {
+    g.position = glm::vec4(scene.bounds.center(), float(LIGHT_DIRECTIONAL));
+    g.axis = glm::vec4(glm::vec3(L.n_kind), 0.0f);
+    g.shadow.z = 1.01f * R;
+  } else {
+    glm::vec3 p(L.p_radius);
+    // Lights on surfaces: the map's centre just off the surface, on the side
+    // the light lives on, so the surface does not shadow its own light.
+    if (kind == VL_SURFACE || kind == VL_AREA) p += glm::vec3(L.n_kind) * (1e-5f * R);
+    g.position = glm::vec4(p, float(LIGHT_POINT));
+    const float far_z = 1.01f * (glm::length(p - scene.bounds.center()) + R) + 1e-6f;
+    g.shadow.y = 1e-3f * far_z;
+    g.shadow.z = far_z;
+  }
+  g.intensity = glm::vec4(weight, float(index), 0.0f, 0.0f);
+  return g;
+}
+
+}  // namespace vsl

@@ -1,0 +1,276 @@
+// The many-light renderer (render/many_light.cpp): GPU column shading
+// against the CPU running the same shared code, MRCS against brute force,
+// the VSL's VPL limit, clamping, and the seed's point in numbers.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/random.h"
+#include "host/gather.h"
+#include "host/pack_light.h"
+#include "render/camera.h"
+#include "render/many_light.h"
+#include "scene/builtin.h"
+#include "shared/vsl.h"
+#include "shared/vsl_cases.h"
+#include "support/gpu.h"
+
+using namespace vsl;
+
+namespace {
+
+// A glossy plane z = 0, seen from above at an angle.
+Scene plane_scene() {
+  Scene s;
+  Material m;
+  m.base_color = glm::vec4(0.7f, 0.6f, 0.5f, 1.0f);
+  m.metallic = 0.5f;
+  m.roughness = 0.4f;
+  m.double_sided = true;
+  s.materials.push_back(m);
+  const glm::vec3 c[4] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  for (glm::vec3 p : c) {
+    Vertex v;
+    v.position = p;
+    v.normal = glm::vec3(0, 0, 1);
+    s.vertices.push_back(v);
+    s.bounds.extend(p);
+  }
+  s.bounds.extend(glm::vec3(0, 0, 1.2f));
+  s.indices = {0, 1, 2, 0, 2, 3};
+  s.primitives.push_back({0, 6, 0});
+  Camera cam;
+  cam.position = glm::vec3(0.0f, -1.5f, 1.8f);
+  cam.forward = glm::normalize(-cam.position);
+  cam.up = glm::normalize(glm::cross(glm::cross(cam.forward, glm::vec3(0, 0, 1)), cam.forward));
+  cam.yfov = 0.9f;
+  cam.from_file = true;
+  s.cameras.push_back(cam);
+  return s;
+}
+
+// Surface lights hovering over the plane, facing it, glossy or diffuse.
+std::vector<shader::VslLight> hovering_lights(int n, std::uint64_t seed) {
+  std::vector<shader::VslLight> out;
+  Pcg32 rng(seed);
+  const test::Material* mats[] = {&test::kDiffuse, &test::kGlossy, &test::kAniso, &test::kPlastic};
+  for (int i = 0; i < n; ++i) {
+    const glm::vec3 p(1.6f * rng.uniform() - 0.8f, 1.6f * rng.uniform() - 0.8f, 0.15f + rng.uniform());
+    shader::VslLight L = test::surface_light(*mats[i % 4], -p, glm::length(p), 0.05f + 0.2f * rng.uniform(),
+                                             glm::vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, -1.0f));
+    // surface_light puts the light at distance d along -p from the origin, facing the origin.
+    L.p_radius = glm::vec4(p, L.p_radius.w);
+    L.n_kind = glm::vec4(glm::normalize(glm::vec3(0.3f * (rng.uniform() - 0.5f), 0.3f * (rng.uniform() - 0.5f), -1.0f)),
+                         float(VL_SURFACE));
+    L.extra.z = 1.0f;  // bounce 1
+    out.push_back(L);
+  }
+  return out;
+}
+
+RenderSettings small(int w, int h) {
+  RenderSettings s;
+  s.width = w;
+  s.height = h;
+  s.quiet = true;
+  return s;
+}
+
+double mean_luminance(const Image& img) {
+  double sum = 0.0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      sum += 0.2126 * img.at(x, y)[0] + 0.7152 * img.at(x, y)[1] + 0.0722 * img.at(x, y)[2];
+  return sum / (double(img.width) * img.height);
+}
+
+double mse(const Image& a, const Image& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i)
+    if (i % 4 != 3) s += (double(a.rgba[i]) - b.rgba[i]) * (double(a.rgba[i]) - b.rgba[i]);
+  return s / (3.0 * a.width * a.height);
+}
+
+}  // namespace
+
+// Column shading on the GPU equals the same shared code on the CPU, pixel by
+// pixel, with the same sample sequence (no occluders: visibility is 1).
+TEST(ManyLight, GpuColumnsMatchCpuEvaluation) {
+  const Scene scene = plane_scene();
+  const auto lights = hovering_lights(64, 9);
+  auto ctx = test::make_test_context();
+  for (Method method : {Method::Vsl, Method::Vpl, Method::VplClamped}) {
+    RenderSettings s = small(48, 40);
+    s.method = method;
+    s.cols = 0;
+    s.clamp = 0.05f;
+    const RenderResult r = render_lights(*ctx, scene, s, lights);
+    const Camera& cam = scene.cameras[0];
+    int compared = 0, close = 0;
+    for (int py = 0; py < s.height; ++py)
+      for (int px = 0; px < s.width; ++px) {
+        glm::vec3 o, d;
+        camera_ray(cam, s.width, s.height, px + 0.5f, py + 0.5f, o, d);
+        if (d.z >= 0.0f) continue;
+        const glm::vec3 x = o - d * (o.z / d.z);
+        if (std::abs(x.x) > 0.95f || std::abs(x.y) > 0.95f) continue;
+        const shader::Receiver rec = make_receiver(scene, 0, glm::vec3(scene.materials[0].base_color), x,
+                                                   glm::vec3(0, 0, 1), glm::vec4(1, 0, 0, 1), -d);
+        glm::dvec3 cpu(0.0);
+        const uint32_t pixel = uint32_t(py * s.width + px);
+        for (uint32_t j = 0; j < lights.size(); ++j) {
+          const shader::VslLight& L = lights[j];
+          glm::vec3 c;
+          if (method == Method::Vsl) {
+            glm::vec3 axis;
+            const float sin2 = shader::vsl_cone(rec, L, axis);
+            c = shader::vsl_contribution(rec, L, shader::vsl_sample_count(rec, L, sin2, s.vsl_samples),
+                                         light_stream(pixel, j, uint32_t(s.seed)));
+          } else {
+            c = shader::vpl_contribution(rec, L, method == Method::VplClamped,
+                                         method == Method::VplClamped ? s.clamp : 0.0f);
+          }
+          cpu += glm::dvec3(c);
+        }
+        const float* g = r.image.at(px, py);
+        const double scale = std::max({cpu.x, cpu.y, cpu.z, 1e-12});
+        const double err = std::max({std::abs(g[0] - cpu.x), std::abs(g[1] - cpu.y), std::abs(g[2] - cpu.z)}) / scale;
+        ++compared;
+        if (err < 2e-3) ++close;
+      }
+    EXPECT_GT(compared, 900);
+    // A sample exactly on a cone's edge may be kept by one side and not the
+    // other (their transcendentals differ in the last bit): a few pixels.
+    EXPECT_GE(close, compared - compared / 200) << method_name(method);
+  }
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// MRCS is unbiased with respect to the brute-force render: the mean of K
+// renders with independent clusterings approaches it with error ~ 1/K. The
+// single-render error is averaged over all K renders, since one render's
+// error is itself noisy (rare heavily weighted representatives).
+TEST(ManyLight, MrcsConvergesToBruteForce) {
+  const Scene scene = load_scene("cornell-glossy");
+  RenderSettings s = small(32, 32);
+  s.lights = 3000;
+  s.rows = 64;
+  s.cols = 48;
+  s.light_shadow_resolution = 128;
+  const auto lights = make_virtual_lights(scene, s);
+  auto ctx = test::make_test_context();
+  RenderSettings b = s;
+  b.cols = 0;
+  const Image brute = render_lights(*ctx, scene, b, lights).image;
+  const int K = 16;
+  Image sum(brute.width, brute.height);
+  double single = 0.0;
+  for (int k = 1; k <= K; ++k) {
+    s.cluster_seed = std::uint64_t(k);
+    const RenderResult r = render_lights(*ctx, scene, s, lights);
+    EXPECT_EQ(r.stats.columns, 48u);
+    single += mse(r.image, brute) / K;
+    for (std::size_t i = 0; i < sum.rgba.size(); ++i) sum.rgba[i] += r.image.rgba[i] / float(K);
+  }
+  const double mean_error = mse(sum, brute);
+  std::printf("MRCS vs brute force: single-render MSE %.3g, MSE of the mean of %d: %.3g (ratio %.1f)\n", single, K,
+              mean_error, single / mean_error);
+  ASSERT_GT(single, 0.0);
+  // Expected ratio K = 16 for an unbiased estimator; a bias would cap it.
+  EXPECT_GT(single / mean_error, 6.0);
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// With a vanishing radius the VSL is the unclamped VPL (its far field
+// everywhere), and clamping never adds light.
+TEST(ManyLight, VanishingRadiusIsTheVplAndClampingOnlyRemoves) {
+  const Scene scene = load_scene("cornell-glossy");
+  RenderSettings s = small(40, 40);
+  s.lights = 2000;
+  s.cols = 0;
+  s.light_shadow_resolution = 128;
+  s.radius_scale = 1e-5f;
+  auto ctx = test::make_test_context();
+  const auto lights = make_virtual_lights(scene, s);
+  s.method = Method::Vsl;
+  const Image vsl = render_lights(*ctx, scene, s, lights).image;
+  s.method = Method::Vpl;
+  const Image vpl = render_lights(*ctx, scene, s, lights).image;
+  s.method = Method::VplClamped;
+  s.clamp = 0.002f;
+  const Image clamped = render_lights(*ctx, scene, s, lights).image;
+  double diff = 0.0, total = 0.0;
+  int clamped_lower = 0;
+  for (std::size_t i = 0; i < vpl.rgba.size(); ++i) {
+    if (i % 4 == 3) continue;
+    diff += std::abs(double(vsl.rgba[i]) - vpl.rgba[i]);
+    total += vpl.rgba[i];
+    EXPECT_LE(clamped.rgba[i], vpl.rgba[i] * (1.0f + 1e-5f) + 1e-7f) << "value " << i;
+    if (clamped.rgba[i] < 0.99f * vpl.rgba[i]) ++clamped_lower;
+  }
+  ASSERT_GT(total, 0.0);
+  EXPECT_LT(diff / total, 1e-3);
+  EXPECT_GT(clamped_lower, 100);  // the clamp did bite
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// The seed's point (slides 16-19, the concert hall): where light reaches
+// the eye by glossy-to-glossy transport, clamped VPLs with diffuse emission
+// lose most of the indirect light that VSLs keep. A brushed-metal wall lit
+// by a point light, reflected in a rough-metal floor; neither has a diffuse
+// part.
+TEST(ManyLight, ClampedVplLosesGlossyIndirectLight) {
+  Scene scene;
+  Material metal;
+  metal.base_color = glm::vec4(0.9f, 0.85f, 0.8f, 1.0f);
+  metal.metallic = 1.0f;
+  metal.roughness = 0.3f;
+  metal.double_sided = true;
+  scene.materials.push_back(metal);
+  auto quad = [&](glm::vec3 o, glm::vec3 u, glm::vec3 v, glm::vec3 n) {
+    const auto base = uint32_t(scene.vertices.size());
+    for (glm::vec3 p : {o, o + u, o + u + v, o + v}) {
+      Vertex vx;
+      vx.position = p;
+      vx.normal = n;
+      scene.vertices.push_back(vx);
+      scene.bounds.extend(p);
+    }
+    scene.primitives.push_back({uint32_t(scene.indices.size()), 6, 0});
+    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) scene.indices.push_back(base + i);
+  };
+  quad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 1});      // floor
+  quad({-1, 1, 0}, {2, 0, 0}, {0, 0, 1.5f}, {0, -1, 0});   // back wall, facing -y
+  PunctualLight pl;
+  pl.position = glm::vec3(0.0f, 0.4f, 1.0f);
+  pl.intensity = 2.0f;
+  scene.lights.push_back(pl);
+  Camera cam;
+  cam.position = glm::vec3(0.0f, -2.0f, 0.6f);
+  cam.forward = glm::normalize(glm::vec3(0.0f, 1.0f, -0.25f));
+  cam.up = glm::normalize(glm::cross(glm::cross(cam.forward, glm::vec3(0, 0, 1)), cam.forward));
+  cam.yfov = 0.9f;
+  scene.cameras.push_back(cam);
+
+  RenderSettings s = small(48, 48);
+  s.lights = 4000;
+  s.cols = 0;
+  s.light_shadow_resolution = 128;
+  s.indirect_only = true;
+  auto ctx = test::make_test_context();
+  const auto lights = make_virtual_lights(scene, s);
+  s.method = Method::Vsl;
+  const double vsl = mean_luminance(render_lights(*ctx, scene, s, lights).image);
+  s.method = Method::VplClamped;
+  const double clamped = mean_luminance(render_lights(*ctx, scene, s, lights).image);
+  s.method = Method::Vpl;
+  const double vpl = mean_luminance(render_lights(*ctx, scene, s, lights).image);
+  ASSERT_GT(vsl, 0.0);
+  std::printf("indirect mean luminance: vsl %.5g, vpl %.5g, vpl-clamped %.5g (clamped keeps %.1f%%)\n", vsl, vpl,
+              clamped, 100.0 * clamped / vsl);
+  // VSL keeps the energy of the unbiased VPL (a blur, not a loss) ...
+  EXPECT_NEAR(vsl / vpl, 1.0, 0.15);
+  // ... and clamped, diffuse-emission VPLs keep almost none of it.
+  EXPECT_LT(clamped / vsl, 0.1);
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
