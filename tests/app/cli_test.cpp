@@ -183,3 +183,33 @@ TEST_F(Cli, LightsBadFlags) {
   expect_one_line_error(run_vsl("lights no-such-scene"), "unknown scene");
   EXPECT_TRUE(empty_dir());
 }
+
+// Every method renders validation-clean from the command line, and writes
+// its parameters and stage times under stable keys.
+TEST_F(Cli, EveryMethodRendersCleanly) {
+  for (const char* method : {"vsl", "vpl", "vpl-clamped", "direct"}) {
+    const std::string stats = path(std::string(method) + ".json");
+    const auto r = run_vsl(std::string("render cornell-glossy --quiet --validate --res 32x24 --lights 800 --rows 16 --cols 24 "
+                                       "--shadow-res 64 --area-samples 8 --method ") +
+                               method + " -o " + path(std::string(method) + ".exr") + " --stats " + stats,
+                           "VSL_VALIDATION=sync");
+    ASSERT_EQ(r.status, 0) << method << ": " << r.output;
+    EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["settings"]["method"].get<std::string>(), method);
+    EXPECT_EQ(j["validation_messages"].get<int>(), 0);
+    EXPECT_EQ(j["nonfinite_values"].get<int>(), 0);
+    if (std::string(method) != "direct") {
+      EXPECT_GE(j["counts"]["virtual_lights"].get<int>(), 800);
+      EXPECT_EQ(j["counts"]["columns"].get<int>(), 24);
+      EXPECT_EQ(j["counts"]["rows"].get<int>(), 16);
+      for (const char* stage : {"rows", "shadow_maps", "columns", "gbuffer"})
+        EXPECT_TRUE(j["gpu_seconds"].contains(stage)) << method << " " << stage;
+      for (const char* stage : {"lights", "clustering"}) EXPECT_TRUE(j["host_seconds"].contains(stage)) << stage;
+    }
+  }
+  expect_one_line_error(run_vsl("render --method photon -o " + path("x.exr")), "unknown method 'photon'");
+  expect_one_line_error(run_vsl("render --vsl-samples 0 -o " + path("x.exr")), "--vsl-samples");
+  expect_one_line_error(run_vsl("render --clamp -1 -o " + path("x.exr")), "--clamp");
+}
