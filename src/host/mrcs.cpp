@@ -8,8 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numeric>
 #include <queue>
@@ -30,6 +28,7 @@ constexpr std::uint64_t kStreamPick = 0x54;
 
 constexpr std::size_t kColumnBlock = 256;  // columns per task of a column pass
 constexpr std::size_t kTile = 8;           // seeds per register tile of the assignment
+constexpr int kPowerIterations = 2;         // refining the line of a split
 
 // Uniform in (0, 1) with 53 random bits.
 double uniform53(Pcg32& rng) {
@@ -324,8 +323,11 @@ double sketch_cost(const Columns& c, const std::vector<std::uint32_t>& mem,
 }
 
 // Splits `mem` (sorted by index, all of non-zero norm) into mem and `right`
-// along the line through two far-apart members, at the cut minimising the
-// summed sketch cost of the halves. False if all directions are equal (no cut
+// along a line of large spread: through a random member's farthest member b
+// and b's farthest member e (squared distances of directions times norm),
+// then kPowerIterations power iterations of the norm-weighted covariance of
+// the directions. The cut is the one minimising the summed sketch cost of the
+// halves (exact sweep over the sorted projections, O(|K| dims)). False if all directions are equal (no cut
 // between distinct projections exists).
 bool split_by_cost(const Columns& c, std::vector<std::uint32_t>& mem,
                    std::vector<std::uint32_t>& right, Pcg32& rng) {
@@ -357,8 +359,7 @@ bool split_by_cost(const Columns& c, std::vector<std::uint32_t>& mem,
   if (!(dist > 0.0)) return false;
   std::vector<double> line(dims);
   for (std::size_t k = 0; k < dims; ++k) line[k] = double(c.d(e)[k]) - double(c.d(b)[k]);
-  static const int iters = getenv("MRCS_POWER") ? atoi(getenv("MRCS_POWER")) : 0;
-  if (iters > 0) {
+  {  // sharpen it towards the principal axis of the norm-weighted directions
     std::vector<double> mu(dims, 0.0), next(dims);
     double wsum = 0.0;
     for (std::uint32_t j : mem) {
@@ -367,7 +368,7 @@ bool split_by_cost(const Columns& c, std::vector<std::uint32_t>& mem,
       for (std::size_t k = 0; k < dims; ++k) mu[k] += c.norm[j] * double(d[k]);
     }
     for (double& x : mu) x /= wsum;
-    for (int it = 0; it < iters; ++it) {
+    for (int it = 0; it < kPowerIterations; ++it) {
       std::fill(next.begin(), next.end(), 0.0);
       for (std::uint32_t j : mem) {
         const float* d = c.d(j);
@@ -461,9 +462,7 @@ std::vector<Representative> cluster_lights(const ReducedMatrix& m, const Cluster
   }
   if (o.clusters == 0) fail("cluster_lights: 0 clusters requested for ", N, " lights");
 
-  auto T0 = std::chrono::steady_clock::now();
-  auto lap = [&](const char* what) { auto t = std::chrono::steady_clock::now(); if (getenv("MRCS_PROF")) fprintf(stderr, "  %s %.3f\n", what, std::chrono::duration<double>(t - T0).count()); T0 = t; };
-  const Columns c = measure(m, o); lap("measure");
+  const Columns c = measure(m, o);
   std::vector<std::uint32_t> empty, nonzero;
   for (std::size_t j = 0; j < N; ++j) (c.norm[j] > 0.0 ? nonzero : empty).push_back(std::uint32_t(j));
   st.empty_norm_columns = std::uint32_t(empty.size());
@@ -482,7 +481,7 @@ std::vector<Representative> cluster_lights(const ReducedMatrix& m, const Cluster
     if (nonzero.size() <= budget) {
       for (std::uint32_t j : nonzero) members.push_back({j});
     } else {
-      const std::vector<double> a = seed_weights(m, c); lap("a");
+      const std::vector<double> a = seed_weights(m, c);
       const double want = std::round(double(o.sampled_fraction) * double(o.clusters));
       const std::size_t count = std::clamp<std::size_t>(std::size_t(want), 1, budget);
       Pcg32 rng(o.seed, kStreamSeeds);
@@ -499,7 +498,7 @@ std::vector<Representative> cluster_lights(const ReducedMatrix& m, const Cluster
           mass[s] = a[j] > 0.0 ? std::min(W, c.norm[j] * A / (double(seeds.size()) * a[j])) : W;
         }
       }
-      lap("seeds"); const std::vector<std::uint32_t> near = nearest_seed(c, nonzero, seeds, mass); lap("assign");
+      const std::vector<std::uint32_t> near = nearest_seed(c, nonzero, seeds, mass);
       const std::size_t first = members.size();
       members.resize(first + seeds.size());
       std::vector<char> is_seed(N, 0);
@@ -518,7 +517,7 @@ std::vector<Representative> cluster_lights(const ReducedMatrix& m, const Cluster
   const double cost_sampling =
       total == N ? 0.0 : exact_cost(m, c, labels_of(members, N), members.size());
 
-  lap("cost1"); if (members.size() < total) {
+  if (members.size() < total) {
     refined = true;
     // Refinement: split the cluster of largest (sketch) cost.
     double wsum = 0.0;
@@ -564,12 +563,12 @@ std::vector<Representative> cluster_lights(const ReducedMatrix& m, const Cluster
       }
     }
   }
-  lap("refine"); std::vector<std::uint32_t> label = labels_of(members, N);
+  std::vector<std::uint32_t> label = labels_of(members, N);
   st.clusters = std::uint32_t(members.size());
   st.cost_sampling = cost_sampling;
   st.cost_final = refined ? exact_cost(m, c, label, members.size()) : cost_sampling;
 
-  lap("cost2");  // Representatives.
+  // Representatives.
   std::vector<Representative> reps(members.size());
   Pcg32 rng(o.seed, kStreamPick);
   const double u = o.uniform_mix;

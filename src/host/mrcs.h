@@ -15,18 +15,25 @@
 //     drawn without replacement with probability proportional to
 //     a_j = |rho_j| sum_k |rho_k| - rho_j . sum_k rho_k (weighted reservoir
 //     keys); if fewer than that many a_j are positive, the rest proportional
-//     to |rho_j|. Every non-zero column joins the seed s that minimises
-//     d(j, s) = |rho_j||rho_s|(1 - cos(rho_j, rho_s)); a seed always keeps
-//     itself, so no cluster is empty. A drawn column whose direction is
+//     to |rho_j|. Every non-zero column joins the seed s that minimises the
+//     distance |a||b| - a.b to the seed scaled by 1 / (S p_s), the mass it
+//     stands for (S seeds, p_s = a_s / sum_k a_k its draw probability):
+//     d(j, s) = |rho_j| m_s (1 - cos(rho_j, rho_s)), m_s = |rho_s| / (S p_s)
+//     capped at W = sum_k |rho_k| (and W for a seed with a_s == 0). Without
+//     the scaling, seeds of small norm swallow most columns and the clusters
+//     come out worse than a random partition. A seed always keeps itself, so
+//     no cluster is empty. A drawn column whose direction is
 //     bitwise that of an earlier seed is skipped (it would duplicate a cluster).
 //  3. Refinement: repeatedly split the cluster of largest cost
 //     cost(K) = (sum_K |rho_j|)^2 - |sum_K rho_j|^2 until C clusters, or no
 //     cluster with a positive cost can be split. A split projects the
-//     cluster's directions on the line through two far-apart members (a
-//     random member a, the member b farthest from a, the member c farthest
-//     from b, distances weighted by norm) and cuts at the point of that line
-//     that minimises the summed cost of the two halves (an exact sweep over
-//     the sorted projections, never between equal projections, so identical
+//     cluster's directions on a line of large spread (from a random member
+//     a: the member b farthest from a, the member e farthest from b, with
+//     squared distances of directions weighted by norm; the line b-e is then
+//     sharpened by two power iterations of the norm-weighted covariance, i.e.
+//     towards the principal axis) and cuts at the point of that line that
+//     minimises the summed cost of the two halves (an exact sweep over the
+//     sorted projections, never between equal projections, so identical
 //     or parallel columns are never separated by a cost split). If clusters
 //     are still missing after that (all costs zero: identical / parallel
 //     columns, empty columns), the largest clusters are halved by light index
@@ -42,12 +49,14 @@
 // sketch of the columns: when 3R > sketch_dims the unit directions are
 // mapped to sketch_dims dimensions by a balanced signed hash (count sketch,
 // a random linear map that preserves inner products in expectation; one add
-// per matrix entry), otherwise they are used exactly. Norms, a_j and the
+// per matrix entry) and renormalised, otherwise they are used exactly. Norms, a_j and the
 // reported costs are always exact. Cost: O(RN) for the passes over the
 // matrix, O(N * seeds * sketch_dims) for the assignment, O(|K| sketch_dims
 // log |K|) per split. Memory: N * min(3R, sketch_dims) floats.
 //
-// Deterministic for a seed (independent of the thread count).
+// Deterministic for a seed: independent of the thread count, and of the CPU
+// (the assignment kernel has an AVX2 clone, but ISO C++ mode keeps
+// -ffp-contract=off, so both clones do the same float operations).
 #pragma once
 
 #include <cstdint>

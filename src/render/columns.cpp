@@ -16,8 +16,11 @@ GpuLight shadow_entry(const shader::VslLight& L, const Scene& scene, float weigh
     glm::vec3 p(L.p_radius);
     // Lights on surfaces: the map's centre just off the surface, on the side
     // the light lives on, so the surface does not shadow its own light.
-    if (kind == VL_SURFACE || kind == VL_AREA) p += glm::vec3(L.n_kind) * (1e-5f * R);
-    g.position = glm::vec4(p, float(LIGHT_POINT));
+    // They emit into the hemisphere about n: a hemicube (5 views) suffices.
+    const bool hemi = kind == VL_SURFACE || kind == VL_AREA;
+    if (hemi) p += glm::vec3(L.n_kind) * (1e-5f * R);
+    g.position = glm::vec4(p, float(hemi ? LIGHT_HEMI : LIGHT_POINT));
+    g.axis = glm::vec4(glm::vec3(L.n_kind), 0.0f);
     const float far_z = 1.01f * (glm::length(p - scene.bounds.center()) + R) + 1e-6f;
     g.shadow.y = 1e-3f * far_z;
     g.shadow.z = far_z;

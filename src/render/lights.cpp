@@ -22,8 +22,11 @@ void cube_range(const Scene& scene, const glm::vec3& p, GpuLight& L) {
 }  // namespace
 
 int views_of(const GpuLight& light) {
-  return int(light.position.w) == LIGHT_DIRECTIONAL ? 1 : 6;
+  const int kind = int(light.position.w);
+  return kind == LIGHT_DIRECTIONAL ? 1 : (kind == LIGHT_HEMI ? 5 : 6);
 }
+
+int layers_of(const GpuLight& light) { return int(light.position.w) == LIGHT_DIRECTIONAL ? 1 : 6; }
 
 std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, std::uint64_t seed) {
   std::vector<GpuLight> out;
@@ -99,16 +102,18 @@ std::vector<LightBatch> make_batches(std::vector<GpuLight>& lights, std::uint32_
   std::uint32_t layer = 0;
   for (std::uint32_t i = 0; i < lights.size(); ++i) {
     const std::uint32_t nv = std::uint32_t(views_of(lights[i]));
-    if (layer + nv > max_layers) {
+    const std::uint32_t nl = std::uint32_t(layers_of(lights[i]));
+    if (layer + nl > max_layers) {
       batches.push_back(cur);
       cur = LightBatch{i, 0, std::uint32_t(views.size()), 0};
       layer = 0;
     }
     lights[i].shadow.x = float(layer);
     for (std::uint32_t f = 0; f < nv; ++f) views.push_back({i, f, layer + f, 0});
-    layer += nv;
+    layer += nl;
     cur.light_count++;
     cur.view_count += nv;
+    cur.layer_count = layer;
   }
   if (cur.light_count) batches.push_back(cur);
   return batches;

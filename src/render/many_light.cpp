@@ -281,7 +281,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
   std::vector<GpuShadowView> views;
   std::vector<LightBatch> batches = make_batches(cols.shadows, max_layers_for(ctx, int(res), budget), views);
   uint32_t layers_needed = 6;
-  for (const LightBatch& b : batches) layers_needed = std::max(layers_needed, b.view_count);
+  for (const LightBatch& b : batches) layers_needed = std::max(layers_needed, b.layer_count);
   st.lights = cols.lights.size();
   st.shadow_maps = views.size();
   st.batches = int(batches.size());

@@ -49,7 +49,7 @@ RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSetting
   std::vector<GpuShadowView> views;
   std::vector<LightBatch> batches = make_batches(lights, max_layers, views);
   uint32_t layers_needed = 6;
-  for (const LightBatch& b : batches) layers_needed = std::max(layers_needed, b.view_count);
+  for (const LightBatch& b : batches) layers_needed = std::max(layers_needed, b.layer_count);
   result.stats.lights = lights.size();
   result.stats.shadow_maps = views.size();
   result.stats.batches = int(batches.size());
