@@ -17,7 +17,7 @@ void main() {
   if (int(light.position.w) == LIGHT_DIRECTIONAL) {
     gl_Position = ortho_clip(in_position - light.position.xyz, light.axis.xyz, light.shadow.z);
   } else {
-    gl_Position = cube_face_clip(in_position - light.position.xyz, int(view.face),
+    gl_Position = cube_face_clip(shadow_local(light, in_position - light.position.xyz), int(view.face),
                                  light.shadow.y, light.shadow.z);
   }
   gl_Layer = int(view.layer);

@@ -20,8 +20,10 @@ float shadow_filter(sampler2DArrayShadow maps, ShadowCoord sc, float res) {
 // k_offset: the normal offset in texels.
 float shadow_visibility(sampler2DArrayShadow maps, GpuLight L, vec3 x, vec3 ng, float res, float k_offset) {
   ShadowCoord sc0 = shadow_coord(L, x, res);
+  if (sc0.layer < 0.0) return 1.0;
   vec3 x_off = x + ng * (k_offset * sc0.texel_world);
-  return shadow_filter(maps, shadow_coord(L, x_off, res), res);
+  ShadowCoord sc = shadow_coord(L, x_off, res);
+  return sc.layer < 0.0 ? 1.0 : shadow_filter(maps, sc, res);
 }
 
 #endif

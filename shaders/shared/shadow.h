@@ -52,7 +52,20 @@ VSL_INLINE vec4 ortho_clip(vec3 rel, vec3 dir, float extent) {
               (dot(rel, dir) + extent) / (2.0f * extent), 1.0f);
 }
 
+// The cube's own frame: world axes, or for LIGHT_HEMI a frame whose +z
+// (face 4) is the emitting axis; face 5 (-z) is never rendered.
+VSL_INLINE vec3 shadow_local(GpuLight light, vec3 rel) {
+  if (int(light.position.w) != LIGHT_HEMI) return rel;
+  vec3 n = vec3(light.axis);
+  vec3 t;
+  vec3 b;
+  basis_from(n, t, b);
+  return vec3(dot(rel, t), dot(rel, b), dot(rel, n));
+}
+
 // Where a point lands in a light's maps: (u, v) in [0,1], layer, depth.
+// layer < 0: behind a hemisphere light, where it has no map (its lobe is
+// zero there; callers treat the point as unshadowed).
 struct ShadowCoord {
   vec2 uv;
   float layer;
@@ -70,11 +83,18 @@ VSL_INLINE ShadowCoord shadow_coord(GpuLight light, vec3 x, float resolution) {
     sc.texel_world = 2.0f * light.shadow.z / resolution;
     return sc;
   }
-  vec3 rel = x - vec3(light.position);
+  vec3 rel = shadow_local(light, x - vec3(light.position));
   vec3 a = abs(rel);
   int axis = (a.x >= a.y && a.x >= a.z) ? 0 : (a.y >= a.z ? 1 : 2);
   float comp = axis_component(rel, axis);
   int face = 2 * axis + (comp < 0.0f ? 1 : 0);
+  if (face == 5 && int(light.position.w) == LIGHT_HEMI) {
+    sc.uv = vec2(0.5f);
+    sc.layer = -1.0f;
+    sc.depth = 0.0f;
+    sc.texel_world = 0.0f;
+    return sc;
+  }
   vec4 c = cube_face_clip(rel, face, light.shadow.y, light.shadow.z);
   float z = max(c.w, 1e-30f);
   sc.uv = vec2(c.x, c.y) / z * 0.5f + vec2(0.5f);

@@ -23,6 +23,9 @@ struct GpuMaterial {
 #define LIGHT_SPOT 1
 #define LIGHT_AREA_SAMPLE 2
 #define LIGHT_DIRECTIONAL 3
+// A light emitting into the hemisphere about axis.xyz: a cube oriented by
+// that axis, without its back face (5 views).
+#define LIGHT_HEMI 4
 struct GpuLight {
   vec4 position;   // xyz, w: kind (LIGHT_*)
   vec4 axis;       // xyz: area normal / spot or directional travel direction; w: spot cos(outer)
