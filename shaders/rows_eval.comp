@@ -6,8 +6,10 @@
 #include "shadow_lookup.glsl"
 
 // MRCS rows, step 2: every light evaluated at each row's point, with the
-// visibility of the light's centre in that row's cube map. Writes the
-// reduced matrix, row-major (row i, light j at i * N + j).
+// visibility of the light's centre in that row's cube map. Writes this
+// batch's rows of the reduced matrix, row-major (batch row i, light j at
+// i * N + j): the matrix is read back batch by batch, so it never needs
+// more than one storage buffer's range.
 layout(local_size_x = 64) in;
 
 layout(std430, binding = SHADE_BIND_LIGHTS) readonly buffer Lights { VslLight lights[]; };
@@ -51,5 +53,5 @@ void main() {
       value = vis * c;
     }
   }
-  matrix[uint(i) * pc.light_count + j] = vec4(value, 0.0);
+  matrix[gl_GlobalInvocationID.y * pc.light_count + j] = vec4(value, 0.0);
 }

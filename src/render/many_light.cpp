@@ -175,7 +175,12 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     const uint32_t R = uint32_t(pix.size());
     st.rows = R;
     const uint32_t max_layers = max_layers_for(ctx, int(res), budget);
-    const uint32_t batch_rows = std::max(1u, std::min(R, max_layers / 6));
+    // Rows per batch: as many cube maps as the shadow budget holds, and as
+    // many matrix rows as one storage buffer can address.
+    const std::size_t row_bytes = std::size_t(N) * sizeof(glm::vec4);
+    if (row_bytes > limits.maxStorageBufferRange)
+      fail("--lights ", s.lights, ": one row of the reduced matrix (", N, " lights) exceeds this device's storage-buffer limit");
+    const uint32_t batch_rows = std::max(1u, std::min({R, max_layers / 6, uint32_t(limits.maxStorageBufferRange / row_bytes)}));
     Buffer pix_buf(ctx, R * sizeof(glm::uvec2), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
     pix_buf.write(pix.data(), R * sizeof(glm::uvec2));
     Buffer row_lights(ctx, R * sizeof(GpuLight), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
@@ -184,10 +189,12 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
       for (uint32_t f = 0; f < 6; ++f) views.push_back({i, f, 6 * (i % batch_rows) + f, 0});
     Buffer view_buf(ctx, views.size() * sizeof(GpuShadowView), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
     view_buf.write(views.data(), views.size() * sizeof(GpuShadowView));
-    const std::size_t matrix_bytes = std::size_t(R) * N * sizeof(glm::vec4);
-    if (matrix_bytes > limits.maxStorageBufferRange)
-      fail("--rows ", R, " x ", N, " lights: the reduced matrix exceeds this device's storage-buffer limit");
-    Buffer matrix(ctx, std::max<std::size_t>(matrix_bytes, 16), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    Buffer matrix(ctx, std::max<std::size_t>(std::size_t(batch_rows) * row_bytes, 16), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                  true);
+    ReducedMatrix m;
+    m.rows = R;
+    m.cols = N;
+    m.rgb.resize(std::size_t(R) * N);
 
     ShadowPass row_shadow(ctx, gpu_scene, res, 6 * batch_rows, row_lights.handle(), view_buf.handle());
     Kernel setup(ctx, spv_rows_setup_comp, sizeof(spv_rows_setup_comp),
@@ -253,17 +260,15 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
                 VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
       });
       for (const auto& [stage, sec] : timer.collect()) st.add_time(stage, sec);
+      const auto* src = static_cast<const glm::vec4*>(matrix.mapped());
+      const std::size_t first = std::size_t(b) * batch_rows * N;
+      const std::size_t count = std::size_t(std::min(batch_rows, R - b * batch_rows)) * N;
+      for (std::size_t k = 0; k < count; ++k) m.rgb[first + k] = glm::vec3(src[k]);
       progress.update(long(b + 1));
     }
     progress.finish();
 
     t = Clock::now();
-    ReducedMatrix m;
-    m.rows = R;
-    m.cols = N;
-    m.rgb.resize(std::size_t(R) * N);
-    const auto* src = static_cast<const glm::vec4*>(matrix.mapped());
-    for (std::size_t k = 0; k < m.rgb.size(); ++k) m.rgb[k] = glm::vec3(src[k]);
     ClusterOptions co;
     co.clusters = uint32_t(s.cols);
     co.seed = s.cluster_seed;

@@ -274,3 +274,30 @@ TEST(ManyLight, ClampedVplLosesGlossyIndirectLight) {
   EXPECT_LT(clamped / vsl, 0.1);
   EXPECT_EQ(ctx->validation_messages(), 0);
 }
+
+// Rows evaluated in many small batches (the shadow budget or the storage
+// buffer range forces it for large light counts) give the same matrix, and
+// so the same image, as rows evaluated together.
+TEST(ManyLight, RowBatchingDoesNotChangeTheResult) {
+  const Scene scene = load_scene("cornell");
+  RenderSettings s = small(32, 32);
+  s.lights = 1500;
+  s.rows = 40;
+  s.cols = 30;
+  s.light_shadow_resolution = 64;
+  auto ctx = test::make_test_context();
+  const auto lights = make_virtual_lights(scene, s);
+  const Image together = render_lights(*ctx, scene, s, lights).image;
+  s.shadow_memory = 1;  // one cube (6 layers) per batch
+  const RenderResult apart = render_lights(*ctx, scene, s, lights);
+  EXPECT_EQ(apart.stats.rows, 40u);
+  EXPECT_GE(apart.stats.batches, 30);
+  double diff = 0.0, total = 0.0;
+  for (std::size_t i = 0; i < together.rgba.size(); ++i) {
+    diff += std::abs(double(together.rgba[i]) - apart.image.rgba[i]);
+    total += std::abs(double(together.rgba[i]));
+  }
+  ASSERT_GT(total, 0.0);
+  EXPECT_LT(diff / total, 1e-6);
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}

@@ -1,0 +1,112 @@
+// Error against time for the many-light renderer's main knobs, to choose
+// its defaults (issue 4: "aiming at the best accuracy per second").
+//
+// The reference is a brute-force VSL render (every light a column) with
+// --ref-lights lights: the method's own converged answer at that size, so
+// this measures what MRCS and the light count cost, not the VSL's bias
+// against ground truth (the path tracer's job). Error: relMSE,
+// (x - r)^2 / (r^2 + 0.01) averaged over pixels and RGB, mean of --seeds
+// independent light sets. Time: GPU stages + host stages of one render.
+//
+//   vsl-render-sweep [SCENE] [--res N] [--ref-lights N] [--seeds S]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "gpu/context.h"
+#include "render/many_light.h"
+#include "scene/builtin.h"
+
+using namespace vsl;
+
+namespace {
+
+double rel_mse(const Image& a, const Image& r) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+    if (i % 4 == 3) continue;
+    const double d = double(a.rgba[i]) - r.rgba[i];
+    s += d * d / (double(r.rgba[i]) * r.rgba[i] + 0.01);
+  }
+  return s / (3.0 * a.width * a.height);
+}
+
+double seconds(const RenderStats& st) {
+  double t = 0.0;
+  for (const auto& [n, v] : st.stage_seconds) t += v;
+  for (const auto& [n, v] : st.host_seconds) t += v;
+  return t;
+}
+
+struct Config {
+  std::uint64_t lights;
+  int cols;
+  float vsl_samples;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::string scene_name = "cornell-glossy";
+    int res = 128, seeds = 2;
+    std::uint64_t ref_lights = 20000;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto next = [&]() -> std::string {
+        if (i + 1 >= argc) fail(a, ": missing value");
+        return argv[++i];
+      };
+      if (a == "--res") res = std::atoi(next().c_str());
+      else if (a == "--ref-lights") ref_lights = std::uint64_t(std::atoll(next().c_str()));
+      else if (a == "--seeds") seeds = std::atoi(next().c_str());
+      else if (a[0] != '-') scene_name = a;
+      else fail("unknown option '", a, "'");
+    }
+    if (res < 8 || seeds < 1 || ref_lights < 1) fail("bad sizes");
+    const Scene scene = load_scene(scene_name);
+    ContextOptions co;
+    co.quiet = true;
+    Context ctx(co);
+    RenderSettings base;
+    base.width = base.height = res;
+    base.quiet = true;
+
+    RenderSettings rs = base;
+    rs.lights = ref_lights;
+    rs.cols = 0;
+    rs.seed = 1000;
+    const auto t0 = std::chrono::steady_clock::now();
+    const RenderResult ref = render_many(ctx, scene, rs);
+    std::printf("scene %s at %dx%d on %s; reference: brute-force VSL, %llu lights, %.1f s\n", scene_name.c_str(), res,
+                res, ctx.device_name().c_str(), (unsigned long long)ref_lights,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+
+    const Config configs[] = {{10000, 100, 1.0f}, {10000, 300, 1.0f}, {10000, 1000, 1.0f}, {2500, 300, 1.0f},
+                              {40000, 300, 1.0f}, {10000, 300, 0.5f}, {10000, 300, 2.0f}};
+    std::printf("  lights  cols  vsl-samples   relMSE     seconds   relMSE*seconds\n");
+    for (const Config& c : configs) {
+      double err = 0.0, sec = 0.0;
+      for (int s = 1; s <= seeds; ++s) {
+        RenderSettings r = base;
+        r.lights = c.lights;
+        r.cols = c.cols;
+        r.vsl_samples = c.vsl_samples;
+        r.seed = r.cluster_seed = std::uint64_t(s);
+        const RenderResult out = render_many(ctx, scene, r);
+        err += rel_mse(out.image, ref.image) / seeds;
+        sec += seconds(out.stats) / seeds;
+      }
+      std::printf("%8llu %5d %12.2f   %.5f  %8.2f   %.5f\n", (unsigned long long)c.lights, c.cols, c.vsl_samples, err,
+                  sec, err * sec);
+      std::fflush(stdout);
+    }
+    return 0;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "vsl-render-sweep: error: %s\n", e.what());
+    return 1;
+  }
+}
