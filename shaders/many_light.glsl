@@ -20,10 +20,11 @@ vec3 light_contribution(Receiver r, VslLight L, uint stream, float clamp_max, fl
   if (METHOD == METHOD_VPL) return vpl_contribution(r, L, false, 0.0);
   if (METHOD == METHOD_VPL_CLAMPED)
     return direct ? vpl_contribution(r, L, false, 0.0) : vpl_contribution(r, L, true, clamp_max);
+  LightEval e = light_eval(L);
   vec3 axis;
   float sin2 = vsl_cone(r, L, axis);
-  uint m = vsl_sample_count(r, L, sin2, multiplier);
-  return vsl_contribution(r, L, m, stream);
+  uint m = vsl_sample_count(r, e, sin2, multiplier);
+  return vsl_contribution(r, e, m, stream);
 }
 
 #endif

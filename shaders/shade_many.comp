@@ -37,13 +37,14 @@ void main() {
     for (uint i = 0u; i < count; ++i) {
       VslLight L = lights[first + i];
       GpuLight S = shadows[first + i];
-      uint stream = light_stream(pixel, uint(S.intensity.y), seed);
-      vec3 c = light_contribution(r, L, stream, clamp_max, multiplier);
-      if (c.x <= 0.0 && c.y <= 0.0 && c.z <= 0.0) continue;
-      // Visibility from the light's centre (METHOD.md section 2).
+      // Visibility from the light's centre (METHOD.md section 2), first:
+      // one filtered lookup is far cheaper than the integral it can skip.
       vec3 to_light = light_kind(L) == VL_DIRECTIONAL ? -L.n_kind.xyz : L.p_radius.xyz - r.x;
       vec3 n_side = dot(ng, to_light) >= 0.0 ? ng : -ng;
       float vis = shadow_visibility(shadow_maps, S, r.x, n_side, res, k_offset);
+      if (vis <= 0.0) continue;
+      uint stream = light_stream(pixel, uint(S.intensity.y), seed);
+      vec3 c = light_contribution(r, L, stream, clamp_max, multiplier);
       sum += (vis * S.intensity.x) * c;
     }
   }

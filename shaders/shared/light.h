@@ -58,49 +58,70 @@ VSL_INLINE float spot_integral(float cos_inner, float cos_outer) {
   return 2.0f * float(VSL_PI) * ((1.0f - cos_inner) + max(cos_inner - cos_outer, 0.0f) / 3.0f);
 }
 
+// A light unpacked once for many evaluations: its BRDF and frame are built
+// here, not per sample (they cost a cos, a sin and a normalisation).
+struct LightEval {
+  VslLight L;
+  int kind;
+  vec3 n;
+  BrdfParams brdf;
+  Frame frame;
+};
+
+VSL_INLINE LightEval light_eval(VslLight L) {
+  LightEval e;
+  e.L = L;
+  e.kind = light_kind(L);
+  e.n = vec3(L.n_kind);
+  if (e.kind == VL_SURFACE) {
+    e.brdf = light_brdf(L);
+    e.frame = light_frame(L);
+  } else {
+    e.brdf = make_brdf_params(vec3(0.0f), 0.0f, 1.0f, 0.0f, 1.5f, 0.0f, vec3(0.0f));
+    e.frame.t = vec3(1.0f, 0.0f, 0.0f);
+    e.frame.b = vec3(0.0f, 1.0f, 0.0f);
+    e.frame.n = vec3(0.0f, 0.0f, 1.0f);
+  }
+  return e;
+}
+
 // The light's emission lobe toward unit w_out (away from p): radiance-like
 // factor f_p(w_in, w_out) cos_p for surface lights, and the emission pattern
 // normalised to integrate to 1 for the sources (so Phi times it is the
 // radiant intensity). diffuse_only keeps only the Lambert part of a surface
 // light's BRDF (the practical instant-radiosity approximation), as it is
 // weighted inside the full BRDF, so the diffuse-only lobe is never larger.
-VSL_INLINE vec3 emission_lobe(VslLight L, vec3 w_out, bool diffuse_only) {
-  int kind = light_kind(L);
-  vec3 n = vec3(L.n_kind);
-  float c = dot(n, w_out);
-  if (kind == VL_SURFACE) {
+VSL_INLINE vec3 emission_lobe(LightEval e, vec3 w_out, bool diffuse_only) {
+  float c = dot(e.n, w_out);
+  if (e.kind == VL_SURFACE) {
     if (c <= 0.0f) return vec3(0.0f);
-    BrdfParams bp = light_brdf(L);
-    if (diffuse_only) return brdf_eval_diffuse(bp, light_frame(L), vec3(L.w_in), w_out) * c;
-    return brdf_eval(bp, light_frame(L), vec3(L.w_in), w_out) * c;
+    if (diffuse_only) return brdf_eval_diffuse(e.brdf, e.frame, vec3(e.L.w_in), w_out) * c;
+    return brdf_eval(e.brdf, e.frame, vec3(e.L.w_in), w_out) * c;
   }
-  if (kind == VL_AREA) return vec3(max(c, 0.0f) * float(VSL_INV_PI));
-  if (kind == VL_POINT) return vec3(0.25f * float(VSL_INV_PI));
-  if (kind == VL_SPOT)
-    return vec3(spot_attenuation(n, L.base.x, L.base.y, w_out) / spot_integral(L.base.x, L.base.y));
+  if (e.kind == VL_AREA) return vec3(max(c, 0.0f) * float(VSL_INV_PI));
+  if (e.kind == VL_POINT) return vec3(0.25f * float(VSL_INV_PI));
+  if (e.kind == VL_SPOT)
+    return vec3(spot_attenuation(e.n, e.L.base.x, e.L.base.y, w_out) / spot_integral(e.L.base.x, e.L.base.y));
   return vec3(0.0f);  // directional lights have no point lobe
 }
 
 // Density over directions of emission_sample, and the sampler itself.
-VSL_INLINE float emission_pdf(VslLight L, vec3 w_out) {
-  int kind = light_kind(L);
-  vec3 n = vec3(L.n_kind);
-  if (kind == VL_SURFACE) return brdf_pdf(light_brdf(L), light_frame(L), vec3(L.w_in), w_out);
-  if (kind == VL_AREA) return max(dot(n, w_out), 0.0f) * float(VSL_INV_PI);
-  if (kind == VL_POINT) return 0.25f * float(VSL_INV_PI);
-  if (kind == VL_SPOT) {
-    float s2 = 1.0f - L.base.y * L.base.y;  // sin^2 of the outer angle
-    return cone_contains(n, s2, w_out) && L.base.y > 0.0f ? cone_pdf(s2) : 0.0f;
+VSL_INLINE float emission_pdf(LightEval e, vec3 w_out) {
+  if (e.kind == VL_SURFACE) return brdf_pdf(e.brdf, e.frame, vec3(e.L.w_in), w_out);
+  if (e.kind == VL_AREA) return max(dot(e.n, w_out), 0.0f) * float(VSL_INV_PI);
+  if (e.kind == VL_POINT) return 0.25f * float(VSL_INV_PI);
+  if (e.kind == VL_SPOT) {
+    float s2 = 1.0f - e.L.base.y * e.L.base.y;  // sin^2 of the outer angle
+    return cone_contains(e.n, s2, w_out) && e.L.base.y > 0.0f ? cone_pdf(s2) : 0.0f;
   }
   return 0.0f;
 }
 
-VSL_INLINE bool emission_sample(VslLight L, vec3 u, OUT(vec3) w_out) {
-  int kind = light_kind(L);
-  vec3 n = vec3(L.n_kind);
+VSL_INLINE bool emission_sample(LightEval e, vec3 u, OUT(vec3) w_out) {
+  vec3 n = e.n;
   w_out = n;
-  if (kind == VL_SURFACE) return brdf_sample(light_brdf(L), light_frame(L), vec3(L.w_in), u, w_out);
-  if (kind == VL_AREA) {
+  if (e.kind == VL_SURFACE) return brdf_sample(e.brdf, e.frame, vec3(e.L.w_in), u, w_out);
+  if (e.kind == VL_AREA) {
     vec3 t;
     vec3 b;
     cone_basis(n, t, b);
@@ -109,15 +130,15 @@ VSL_INLINE bool emission_sample(VslLight L, vec3 u, OUT(vec3) w_out) {
     w_out = normalize(t * (r * cos(phi)) + b * (r * sin(phi)) + n * sqrt(max(0.0f, 1.0f - u.y)));
     return true;
   }
-  if (kind == VL_POINT) {
+  if (e.kind == VL_POINT) {
     float z = 1.0f - 2.0f * u.y;
     float r = sqrt(max(0.0f, 1.0f - z * z));
     float phi = 2.0f * float(VSL_PI) * u.z;
     w_out = vec3(r * cos(phi), r * sin(phi), z);
     return true;
   }
-  if (kind == VL_SPOT && L.base.y > 0.0f) {
-    w_out = cone_sample(n, 1.0f - L.base.y * L.base.y, vec2(u.y, u.z));
+  if (e.kind == VL_SPOT && e.L.base.y > 0.0f) {
+    w_out = cone_sample(n, 1.0f - e.L.base.y * e.L.base.y, vec2(u.y, u.z));
     return true;
   }
   return false;
@@ -125,12 +146,21 @@ VSL_INLINE bool emission_sample(VslLight L, vec3 u, OUT(vec3) w_out) {
 
 // The integrand of both estimators for direction w from x toward the light:
 // F(w) = f_x(w_o, w) cos_x * lobe_p(-w).
-VSL_INLINE vec3 light_integrand(Receiver r, VslLight L, vec3 w, bool diffuse_only) {
+VSL_INLINE vec3 light_integrand(Receiver r, LightEval e, vec3 w, bool diffuse_only) {
   float cx = dot(r.frame.n, w);
   if (cx <= 0.0f) return vec3(0.0f);
-  vec3 lobe = emission_lobe(L, -w, diffuse_only);
+  vec3 lobe = emission_lobe(e, -w, diffuse_only);
   if (lobe.x <= 0.0f && lobe.y <= 0.0f && lobe.z <= 0.0f) return vec3(0.0f);
   return brdf_eval(r.brdf, r.frame, r.w_o, w) * cx * lobe;
+}
+
+// Convenience forms for a packed light (one evaluation each).
+VSL_INLINE vec3 emission_lobe(VslLight L, vec3 w_out, bool diffuse_only) {
+  return emission_lobe(light_eval(L), w_out, diffuse_only);
+}
+VSL_INLINE float emission_pdf(VslLight L, vec3 w_out) { return emission_pdf(light_eval(L), w_out); }
+VSL_INLINE vec3 light_integrand(Receiver r, VslLight L, vec3 w, bool diffuse_only) {
+  return light_integrand(r, light_eval(L), w, diffuse_only);
 }
 
 VSL_END

@@ -17,6 +17,11 @@ VSL_BEGIN
 #define VSL_FAR_SIN2 1e-6
 // Hard cap on iterations per (point, light): bounds the shader's loop.
 #define VSL_MAX_SAMPLES 64
+// When the cone is this much narrower than both lobes, F is nearly constant
+// over it: uniform cone samples alone have almost no variance, while the
+// two BRDF strategies would land in the cone a fraction ~ this of the time.
+// Only the cone strategy runs then (still unbiased, 3x cheaper).
+#define VSL_CONE_ONLY 0.05
 
 // The cone from x toward the light's sphere: axis, sin^2(a). Inside the
 // sphere (d <= r) it is the hemisphere about the axis (sin^2 = 1), which keeps
@@ -41,28 +46,38 @@ VSL_INLINE float lobe_solid_angle(BrdfParams b, float n_dot_v) {
   return clamp(4.0f * float(VSL_PI) * a2, 1e-8f, 2.0f * float(VSL_PI));
 }
 
-// Iterations for a cone of solid angle omega: 1 when the cone is narrower
+// The narrower of the two lobes (receiver, and the light's for surface lights).
+VSL_INLINE float vsl_lobe_min(Receiver r, LightEval e) {
+  float lobe = lobe_solid_angle(r.brdf, dot(r.frame.n, r.w_o));
+  if (e.kind == VL_SURFACE) lobe = min(lobe, lobe_solid_angle(e.brdf, max(dot(e.n, vec3(e.L.w_in)), 0.0f)));
+  return lobe;
+}
+
+// Iterations for a cone of solid angle omega (rounded): 1 when the cone is narrower
 // than both lobes, growing with the square root of how many lobe-widths fit
 // in it, times the user's multiplier, at most VSL_MAX_SAMPLES.
-VSL_INLINE uint vsl_sample_count(Receiver r, VslLight L, float sin2_a, float multiplier) {
+VSL_INLINE uint vsl_sample_count(Receiver r, LightEval e, float sin2_a, float multiplier) {
   float omega = cone_solid_angle(sin2_a);
-  float lobe = lobe_solid_angle(r.brdf, dot(r.frame.n, r.w_o));
-  if (light_kind(L) == VL_SURFACE)
-    lobe = min(lobe, lobe_solid_angle(light_brdf(L), max(dot(vec3(L.n_kind), vec3(L.w_in)), 0.0f)));
+  float lobe = vsl_lobe_min(r, e);
   float n = multiplier * (1.0f + 2.0f * sqrt(omega / lobe));
-  return uint(clamp(ceil(n), 1.0f, float(VSL_MAX_SAMPLES)));
+  return uint(clamp(floor(n + 0.5f), 1.0f, float(VSL_MAX_SAMPLES)));
+}
+
+VSL_INLINE uint vsl_sample_count(Receiver r, VslLight L, float sin2_a, float multiplier) {
+  return vsl_sample_count(r, light_eval(L), sin2_a, multiplier);
 }
 
 // Balance-heuristic weight denominator for a direction already in the cone.
-VSL_INLINE float vsl_pdf_sum(Receiver r, VslLight L, vec3 w, float pdf_cone) {
-  return pdf_cone + brdf_pdf(r.brdf, r.frame, r.w_o, w) + emission_pdf(L, -w);
+VSL_INLINE float vsl_pdf_sum(Receiver r, LightEval e, vec3 w, float pdf_cone) {
+  return pdf_cone + brdf_pdf(r.brdf, r.frame, r.w_o, w) + emission_pdf(e, -w);
 }
 
 // The VSL contribution without visibility. `samples` iterations (see
 // vsl_sample_count); `stream` selects the deterministic sample sequence (the
 // caller hashes pixel, light and seed into it).
-VSL_INLINE vec3 vsl_contribution(Receiver r, VslLight L, uint samples, uint stream) {
-  if (light_kind(L) == VL_DIRECTIONAL) return vpl_contribution(r, L, false, 0.0f);
+VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint stream) {
+  VslLight L = e.L;
+  if (e.kind == VL_DIRECTIONAL) return vpl_contribution(r, L, false, 0.0f);
   float radius = L.p_radius.w;
   vec3 axis;
   float sin2 = vsl_cone(r, L, axis);
@@ -71,32 +86,42 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, VslLight L, uint samples, uint stre
   vec3 phi = vec3(L.phi);
   float norm = 1.0f / (float(VSL_PI) * radius * radius);
   float omega = cone_solid_angle(sin2);
-  if (sin2 <= float(VSL_FAR_SIN2)) return phi * norm * omega * light_integrand(r, L, axis, false);
+  if (sin2 <= float(VSL_FAR_SIN2)) return phi * norm * omega * light_integrand(r, e, axis, false);
 
   float pdf_cone = 1.0f / omega;
   vec3 off_c = hash_unit3(stream);
+  if (omega < float(VSL_CONE_ONLY) * vsl_lobe_min(r, e)) {
+    vec3 sum1 = vec3(0.0f);
+    for (uint k = 0u; k < samples; ++k)
+      sum1 += light_integrand(r, e, cone_sample(axis, sin2, vec2(r3_point(k, off_c))), false);
+    return phi * norm * omega * sum1 / float(max(samples, 1u));
+  }
   vec3 off_x = hash_unit3(stream ^ 0x68bc21ebu);
   vec3 off_p = hash_unit3(stream ^ 0x02e5be93u);
   vec3 sum = vec3(0.0f);
   for (uint k = 0u; k < samples; ++k) {
     // 1. Uniform in the cone.
     vec3 w = cone_sample(axis, sin2, vec2(r3_point(k, off_c)));
-    vec3 f = light_integrand(r, L, w, false);
-    if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, L, w, pdf_cone);
+    vec3 f = light_integrand(r, e, w, false);
+    if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, e, w, pdf_cone);
     // 2. The receiver's BRDF, rejected outside the cone.
     if (brdf_sample(r.brdf, r.frame, r.w_o, r3_point(k, off_x), w) && cone_contains(axis, sin2, w)) {
-      f = light_integrand(r, L, w, false);
-      if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, L, w, pdf_cone);
+      f = light_integrand(r, e, w, false);
+      if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, e, w, pdf_cone);
     }
     // 3. The light's lobe, reversed, rejected outside the cone.
     vec3 w_out;
-    if (emission_sample(L, r3_point(k, off_p), w_out) && cone_contains(axis, sin2, -w_out)) {
+    if (emission_sample(e, r3_point(k, off_p), w_out) && cone_contains(axis, sin2, -w_out)) {
       w = -w_out;
-      f = light_integrand(r, L, w, false);
-      if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, L, w, pdf_cone);
+      f = light_integrand(r, e, w, false);
+      if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, e, w, pdf_cone);
     }
   }
   return phi * norm * sum / float(max(samples, 1u));
+}
+
+VSL_INLINE vec3 vsl_contribution(Receiver r, VslLight L, uint samples, uint stream) {
+  return vsl_contribution(r, light_eval(L), samples, stream);
 }
 
 VSL_END
