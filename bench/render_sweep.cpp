@@ -9,6 +9,7 @@
 // independent light sets. Time: GPU stages + host stages of one render.
 //
 //   vsl-render-sweep [SCENE] [--res N] [--ref-lights N] [--seeds S]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -34,6 +35,22 @@ double rel_mse(const Image& a, const Image& r) {
   return s / (3.0 * a.width * a.height);
 }
 
+// The median over pixels of the relative squared error: robust to the rare
+// heavily weighted representative that dominates a mean.
+double median_rel_se(const Image& a, const Image& r) {
+  std::vector<double> e;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
+    double s = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double d = double(a.rgba[i + c]) - r.rgba[i + c];
+      s += d * d / (double(r.rgba[i + c]) * r.rgba[i + c] + 0.01) / 3.0;
+    }
+    e.push_back(s);
+  }
+  std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
+  return e[e.size() / 2];
+}
+
 double seconds(const RenderStats& st) {
   double t = 0.0;
   for (const auto& [n, v] : st.stage_seconds) t += v;
@@ -45,6 +62,7 @@ struct Config {
   std::uint64_t lights;
   int cols;
   float vsl_samples;
+  float mix = 0.05f;
 };
 
 }  // namespace
@@ -85,23 +103,27 @@ int main(int argc, char** argv) {
                 res, ctx.device_name().c_str(), (unsigned long long)ref_lights,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 
-    const Config configs[] = {{10000, 100, 1.0f}, {10000, 300, 1.0f}, {10000, 1000, 1.0f}, {2500, 300, 1.0f},
-                              {40000, 300, 1.0f}, {10000, 300, 0.5f}, {10000, 300, 2.0f}};
-    std::printf("  lights  cols  vsl-samples   relMSE     seconds   relMSE*seconds\n");
+    const Config configs[] = {{10000, 100, 1.0f},        {10000, 300, 1.0f},        {10000, 1000, 1.0f},
+                              {2500, 300, 1.0f},         {40000, 300, 1.0f},        {10000, 300, 0.5f},
+                              {10000, 300, 2.0f},        {10000, 300, 1.0f, 0.0f},  {10000, 300, 1.0f, 0.01f},
+                              {10000, 300, 1.0f, 0.2f}};
+    std::printf("  lights  cols  vsl-samples   mix    relMSE   median-relSE   seconds   relMSE*seconds\n");
     for (const Config& c : configs) {
-      double err = 0.0, sec = 0.0;
+      double err = 0.0, sec = 0.0, med = 0.0;
       for (int s = 1; s <= seeds; ++s) {
         RenderSettings r = base;
         r.lights = c.lights;
         r.cols = c.cols;
         r.vsl_samples = c.vsl_samples;
+        r.mrcs_uniform_mix = c.mix;
         r.seed = r.cluster_seed = std::uint64_t(s);
         const RenderResult out = render_many(ctx, scene, r);
         err += rel_mse(out.image, ref.image) / seeds;
+        med += median_rel_se(out.image, ref.image) / seeds;
         sec += seconds(out.stats) / seeds;
       }
-      std::printf("%8llu %5d %12.2f   %.5f  %8.2f   %.5f\n", (unsigned long long)c.lights, c.cols, c.vsl_samples, err,
-                  sec, err * sec);
+      std::printf("%8llu %5d %12.2f %6.2f   %.5f   %.5f   %8.2f   %.5f\n", (unsigned long long)c.lights, c.cols,
+                  c.vsl_samples, c.mix, err, med, sec, err * sec);
       std::fflush(stdout);
     }
     return 0;

@@ -272,6 +272,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     ClusterOptions co;
     co.clusters = uint32_t(s.cols);
     co.seed = s.cluster_seed;
+    co.uniform_mix = s.mrcs_uniform_mix;
     reps = cluster_lights(m, co);
     st.host_seconds.emplace_back("clustering", since(t));
   }

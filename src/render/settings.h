@@ -25,6 +25,7 @@ struct RenderSettings {
   bool indirect_only = false;    // drop the bounce-0 (direct) lights
   int light_shadow_resolution = 256;  // shadow maps of virtual lights and rows
   std::uint64_t cluster_seed = 1;     // MRCS rows and representatives
+  float mrcs_uniform_mix = 0.05f;     // defensive share of uniform picks per cluster
   int width = 512;
   int height = 512;
   int spp = 1;                 // jittered G-buffer samples per pixel
