@@ -351,7 +351,8 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
         push.camera = glm::vec4(cam.position, 1.0f / float(s.spp));
         push.first_light = batch.first_light;
         push.light_count = batch.light_count;
-        push.add_emission = bi == 0 ? 1u : 0u;
+        // Emitters seen directly are not indirect light.
+        push.add_emission = bi == 0 && !s.indirect_only ? 1u : 0u;
         push.width = W;
         push.height = H;
         push.shadow_resolution = res;
