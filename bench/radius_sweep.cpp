@@ -26,7 +26,7 @@
 #include "host/radius.h"
 #include "host/ray_scene.h"
 #include "host/texture_lookup.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 #include "scene/builtin.h"
 #include "shared/vsl.h"
 

@@ -63,6 +63,7 @@ struct Config {
   int cols;
   float vsl_samples;
   float mix = 0.05f;
+  int rows = 300;
 };
 
 }  // namespace
@@ -106,8 +107,9 @@ int main(int argc, char** argv) {
     const Config configs[] = {{10000, 100, 1.0f},        {10000, 300, 1.0f},        {10000, 1000, 1.0f},
                               {2500, 300, 1.0f},         {40000, 300, 1.0f},        {10000, 300, 0.5f},
                               {10000, 300, 2.0f},        {10000, 300, 1.0f, 0.0f},  {10000, 300, 1.0f, 0.01f},
-                              {10000, 300, 1.0f, 0.2f}};
-    std::printf("  lights  cols  vsl-samples   mix    relMSE   median-relSE   seconds   relMSE*seconds\n");
+                              {10000, 300, 1.0f, 0.2f},  {10000, 300, 1.0f, 0.05f, 100},
+                              {10000, 300, 1.0f, 0.05f, 1000}};
+    std::printf("  lights  rows  cols  vsl-samples   mix    relMSE   median-relSE   seconds   relMSE*seconds\n");
     for (const Config& c : configs) {
       double err = 0.0, sec = 0.0, med = 0.0;
       for (int s = 1; s <= seeds; ++s) {
@@ -116,14 +118,15 @@ int main(int argc, char** argv) {
         r.cols = c.cols;
         r.vsl_samples = c.vsl_samples;
         r.mrcs_uniform_mix = c.mix;
+        r.rows = c.rows;
         r.seed = r.cluster_seed = std::uint64_t(s);
         const RenderResult out = render_many(ctx, scene, r);
         err += rel_mse(out.image, ref.image) / seeds;
         med += median_rel_se(out.image, ref.image) / seeds;
         sec += seconds(out.stats) / seeds;
       }
-      std::printf("%8llu %5d %12.2f %6.2f   %.5f   %.5f   %8.2f   %.5f\n", (unsigned long long)c.lights, c.cols,
-                  c.vsl_samples, c.mix, err, med, sec, err * sec);
+      std::printf("%8llu %5d %5d %12.2f %6.2f   %.5f   %.5f   %8.2f   %.5f\n", (unsigned long long)c.lights, c.rows,
+                  c.cols, c.vsl_samples, c.mix, err, med, sec, err * sec);
       std::fflush(stdout);
     }
     return 0;

@@ -16,7 +16,7 @@
 #include "host/pack_light.h"
 #include "host/radius.h"
 #include "host/ray_scene.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 #include "render/columns.h"
 #include "render/gbuffer_pass.h"
 #include "render/lights.h"

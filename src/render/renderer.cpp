@@ -6,7 +6,7 @@
 #include "core/progress.h"
 #include "core/sampling.h"
 #include "gpu/timer.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 #include "render/gbuffer_pass.h"
 #include "render/lights.h"
 #include "render/readback.h"

@@ -3,7 +3,7 @@
 // green where the box geometry puts them, and a silent validation layer.
 #include <gtest/gtest.h>
 
-#include "render/camera.h"
+#include "scene/camera.h"
 #include "render/renderer.h"
 #include "scene/builtin.h"
 #include "support/gpu.h"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/sampling.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 
 using namespace vsl;
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render/camera.h"
+#include "scene/camera.h"
 #include "render/renderer.h"
 #include "shared/brdf.h"
 #include "support/gpu.h"

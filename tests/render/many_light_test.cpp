@@ -8,7 +8,7 @@
 #include "core/random.h"
 #include "host/gather.h"
 #include "host/pack_light.h"
-#include "render/camera.h"
+#include "scene/camera.h"
 #include "render/many_light.h"
 #include "scene/builtin.h"
 #include "shared/vsl.h"
