@@ -24,14 +24,35 @@ long long parse_int(const std::string& flag, const std::string& v, long long lo,
   return x;
 }
 
-float parse_float(const std::string& flag, const std::string& v, double lo, double hi) {
+double parse_double(const std::string& flag, const std::string& v, double lo, double hi) {
   errno = 0;
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
   if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
     fail(flag, ": expected a finite number, got '", v, "'");
   if (x < lo || x > hi) fail(flag, ": ", v, " is out of range [", lo, ", ", hi, "]");
-  return float(x);
+  return x;
+}
+
+float parse_float(const std::string& flag, const std::string& v, double lo, double hi) {
+  return float(parse_double(flag, v, lo, hi));
+}
+
+// --fail-above METRIC=VALUE: a known metric name and a finite number.
+std::pair<std::string, double> parse_fail_above(const std::string& v) {
+  const auto eq = v.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == v.size())
+    fail("--fail-above: expected METRIC=VALUE (e.g. relmse=0.01), got '", v, "'");
+  const std::string name = v.substr(0, eq);
+  std::string known;
+  bool found = false;
+  for (const std::string& n : metric_names()) {
+    known += (known.empty() ? "" : ", ") + n;
+    found |= n == name;
+  }
+  if (!found) fail("--fail-above: unknown metric '", name, "' (", known, ")");
+  return {name, parse_double("--fail-above " + name, v.substr(eq + 1), -std::numeric_limits<double>::max(),
+                             std::numeric_limits<double>::max())};
 }
 
 void parse_res(const std::string& v, int& w, int& h) {
@@ -99,6 +120,23 @@ std::string usage(const std::string& command) {
         "  --radius-constant F  constant radius F * scene bounding radius instead\n"
         "  --json FILE          write the summary as JSON\n"
         "  --quiet              no progress on stderr\n";
+  if (command == "compare")
+    return
+        "usage: vsl compare IMAGE REFERENCE [options]\n"
+        "  Compares two EXRs of the same size over R, G, B (alpha ignored) and prints\n"
+        "  one line per metric: rmse, relmse ((x-r)^2/(r^2+0.01)), smape (0..1),\n"
+        "  mae, luminance_ratio (Rec. 709, image over reference), fraction_over\n"
+        "  (pixels whose RGB-mean relative squared error exceeds --threshold),\n"
+        "  nonfinite (image pixels with NaN/Inf, left out of the rest) and pixels.\n"
+        "  A reference with NaN/Inf values is refused.\n"
+        "\n"
+        "  --json FILE            write the metrics as JSON\n"
+        "  --error-image FILE     write the per-channel (x-r)^2/(r^2+0.01) as an EXR\n"
+        "  --threshold T          per-pixel relative squared error for fraction_over\n"
+        "                         (default 0.01)\n"
+        "  --fail-above M=VALUE   exit with status 4 if metric M is above VALUE\n"
+        "                         (repeatable; NaN counts as above)\n"
+        "  -h, --help             this help\n";
   if (command == "devices")
     return "usage: vsl devices\n  Lists the Vulkan devices and their indices for --device.\n";
   return
@@ -108,6 +146,7 @@ std::string usage(const std::string& command) {
       "commands:\n"
       "  render    render a scene headless to EXR and PNG\n"
       "  lights    trace virtual lights and summarise them\n"
+      "  compare   error metrics of an EXR against a reference EXR\n"
       "  devices   list Vulkan devices\n"
       "  help      this help; 'vsl help render' for a command's options\n"
       "  version   print the version\n";
@@ -124,7 +163,8 @@ Options parse_options(int argc, const char* const* argv) {
     if (argc > 2) o.scene = argv[2];
     return o;
   }
-  if (o.command != "render" && o.command != "lights" && o.command != "devices" && o.command != "version")
+  if (o.command != "render" && o.command != "lights" && o.command != "compare" &&
+      o.command != "devices" && o.command != "version")
     fail("unknown command '", o.command, "' (try 'vsl help')");
 
   bool have_scene = false;
@@ -158,8 +198,13 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--radius-scale") o.radius_scale = parse_float(a, value(), 1e-6, 1e6);
     else if (a == "--radius-constant") o.radius_constant = parse_float(a, value(), 1e-9, 10.0);
     else if (a == "--json") o.json = value();
+    else if (a == "--error-image") o.error_image = value();
+    else if (a == "--threshold") o.threshold = parse_double(a, value(), 0.0, std::numeric_limits<double>::max());
+    else if (a == "--fail-above") o.fail_above.push_back(parse_fail_above(value()));
     else if (a == "--quiet" || a == "-q") r.quiet = true;
     else if (!a.empty() && a[0] == '-') fail("unknown option '", a, "' (try 'vsl help ", o.command, "')");
+    else if (o.command == "compare" && o.image.empty()) o.image = a;
+    else if (o.command == "compare" && o.reference.empty()) o.reference = a;
     else if ((o.command == "render" || o.command == "lights") && !have_scene) { o.scene = a; have_scene = true; }
     else fail("unexpected argument '", a, "'");
   }
@@ -167,6 +212,10 @@ Options parse_options(int argc, const char* const* argv) {
   r.radius_k = o.radius_k;
   r.radius_scale = o.radius_scale;
   r.cluster_seed = r.seed;
+  if (o.command == "compare" && !o.help) {
+    if (o.reference.empty()) fail("compare: expected IMAGE and REFERENCE (try 'vsl help compare')");
+    if (!o.json.empty() && o.json == o.error_image) fail("--json and --error-image name the same file '", o.json, "'");
+  }
   if (o.command == "render" && !o.help) {
     if (o.exr.empty()) o.exr = stem(o.scene) + ".exr";
     if (o.png.empty()) o.png = std::filesystem::path(o.exr).replace_extension(".png").string();

@@ -4,14 +4,16 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "core/metrics.h"
 #include "render/settings.h"
 
 namespace vsl {
 
 struct Options {
-  std::string command;  // "render", "devices", "help", "version"
+  std::string command;  // "render", "lights", "compare", "devices", "help", "version"
   std::string scene = "cornell-glossy";
   std::string exr;      // -o; default "<scene stem>.exr"
   std::string png;      // --png; default: the EXR path with .png
@@ -27,6 +29,12 @@ struct Options {
   float radius_scale = 1.0f;     // --radius-scale
   float radius_constant = 0.0f;  // --radius-constant F: F * scene radius; 0 = k-NN
   std::string json;              // --json
+  // vsl compare IMAGE REFERENCE.
+  std::string image;                                       // IMAGE
+  std::string reference;                                   // REFERENCE
+  std::string error_image;                                 // --error-image
+  double threshold = kDefaultErrorThreshold;               // --threshold (fraction_over)
+  std::vector<std::pair<std::string, double>> fail_above;  // --fail-above METRIC=VALUE, in order
   std::vector<std::string> args;  // the command line as given, for metadata
 };
 

@@ -6,6 +6,15 @@
 
 namespace vsl {
 
+// SplitMix64 (Steele et al. 2014): a strong 64-bit mix, for deriving
+// independent seeds from (seed, pass, pixel) tuples.
+inline std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
 class Pcg32 {
  public:
   explicit Pcg32(std::uint64_t seed = 1, std::uint64_t stream = 0) {

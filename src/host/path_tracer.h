@@ -1,0 +1,42 @@
+// The CPU reference path tracer (issue 5): Embree rays, next-event
+// estimation with multiple importance sampling (power heuristic), the shared
+// BRDF (shaders/shared/brdf.h), and the raster path's camera and pixel
+// sampling, so its images compare pixel for pixel with the GPU renders.
+// Progressive: one sample per pixel per pass; deterministic for a seed
+// whatever the thread count.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+#include "core/image.h"
+#include "host/ray_scene.h"
+#include "scene/scene.h"
+
+namespace vsl {
+
+struct PathTracerOptions {
+  int width = 512;
+  int height = 512;
+  int spp = 16;               // passes, unless the time limit comes first
+  std::uint64_t seed = 1;
+  int max_depth = 32;         // bounces; Russian roulette ends most paths long before
+  bool indirect_only = false; // only light that reflected at least once before the first hit
+  double time_limit = 0.0;    // seconds; 0 = none
+  int checkpoint = 0;         // call on_checkpoint every this many passes; 0 = never
+  std::function<void(const Image&, int passes)> on_checkpoint;
+  std::function<void(int passes, int total)> on_progress;
+  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to finish after the current pass
+};
+
+struct PathTraceResult {
+  Image image;
+  int passes = 0;
+  double seconds = 0.0;
+  std::uint64_t paths = 0;  // camera paths traced
+};
+
+PathTraceResult path_trace(const Scene& scene, const RayScene& rays, const PathTracerOptions& options);
+
+}  // namespace vsl
