@@ -1,4 +1,8 @@
+#include <atomic>
 #include <chrono>
+#include <csignal>
+#include <optional>
+#include <thread>
 #include <cstdio>
 #include <sstream>
 
@@ -7,7 +11,11 @@
 #include "app/commands.h"
 #include "core/atomic_file.h"
 #include "core/image.h"
+#include "core/error.h"
+#include "core/progress.h"
 #include "gpu/context.h"
+#include "host/path_tracer.h"
+#include "host/ray_scene.h"
 #include "render/many_light.h"
 #include "scene/builtin.h"
 #include "vsl_version.h"
@@ -26,6 +34,41 @@ std::string joined_args(const Options& o) {
   std::string s;
   for (std::size_t i = 0; i < o.args.size(); ++i) s += (i ? " " : "") + o.args[i];
   return s;
+}
+
+// Ctrl-C during a path-traced render: finish the pass, write what is done.
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+
+PathTraceResult run_path_tracer(const Options& o, const Scene& scene, const Metadata& meta) {
+  const RayScene rays(scene);
+  const RenderSettings& rs = o.render;
+  PathTracerOptions po;
+  po.width = rs.width;
+  po.height = rs.height;
+  po.spp = rs.spp;
+  po.seed = rs.seed;
+  po.indirect_only = rs.indirect_only;
+  po.time_limit = rs.time_limit;
+  po.checkpoint = rs.checkpoint;
+  po.stop = &g_interrupted;
+  Progress progress("render: pass", rs.spp, rs.quiet);
+  po.on_progress = [&](int passes, int) { progress.update(passes); };
+  po.on_checkpoint = [&](const Image& img, int passes) {
+    Metadata m = meta;
+    m.push_back({"vsl:passes", std::to_string(passes)});
+    write_exr(o.exr, img, m);
+    write_png(o.png, img, o.exposure);
+  };
+  std::signal(SIGINT, on_interrupt);
+  PathTraceResult r = path_trace(scene, rays, po);
+  std::signal(SIGINT, SIG_DFL);
+  progress.finish();
+  if (g_interrupted.load() && !rs.quiet)
+    std::fprintf(stderr, "vsl: interrupted after %d passes; writing them\n", r.passes);
+  if (r.passes == 0) fail("interrupted before the first pass finished: nothing to write");
+  return r;
 }
 
 void write_text(const std::string& path, const std::string& text) {
@@ -52,36 +95,48 @@ int cmd_render(const Options& o) {
   Scene scene = load_scene(o.scene);
   const double t_load = seconds_since(t0);
 
-  ContextOptions co;
-  co.device = o.device;
-  co.validation = o.validate;
-  co.quiet = o.render.quiet;
-  apply_validation_env(co);
-  Context ctx(co);
+  const bool cpu = o.render.method == Method::Pt;
+  std::optional<Context> ctx;
+  if (!cpu) {
+    ContextOptions co;
+    co.device = o.device;
+    co.validation = o.validate;
+    co.quiet = o.render.quiet;
+    apply_validation_env(co);
+    ctx.emplace(co);
+  }
+  const std::string device =
+      cpu ? cat("CPU (Embree, ", std::thread::hardware_concurrency(), " threads)") : ctx->device_name();
   if (!o.render.quiet)
     std::fprintf(stderr, "vsl: %s: %zu triangles, %zu punctual lights, method %s on %s\n", o.scene.c_str(),
-                 scene.triangle_count(), scene.lights.size(), method_name(o.render.method),
-                 ctx.device_name().c_str());
+                 scene.triangle_count(), scene.lights.size(), method_name(o.render.method), device.c_str());
 
+  Metadata meta = {{"vsl:scene", o.scene},
+                   {"vsl:command", joined_args(o)},
+                   {"vsl:device", device},
+                   {"vsl:gitRevision", VSL_GIT_REVISION}};
   const auto t1 = Clock::now();
-  RenderResult r = render(ctx, scene, o.render);
+  RenderResult r;
+  PathTraceResult pt;
+  if (cpu) {
+    pt = run_path_tracer(o, scene, meta);
+    r.image = std::move(pt.image);
+  } else {
+    r = render(*ctx, scene, o.render);
+  }
   const double t_render = seconds_since(t1);
+  meta.push_back({"vsl:renderSeconds", std::to_string(t_render)});
 
   const std::size_t nonfinite = r.image.count_nonfinite();
   if (nonfinite) std::fprintf(stderr, "vsl: warning: %zu non-finite pixel values\n", nonfinite);
 
-  Metadata meta = {{"vsl:scene", o.scene},
-                   {"vsl:command", joined_args(o)},
-                   {"vsl:device", ctx.device_name()},
-                   {"vsl:renderSeconds", std::to_string(t_render)},
-                   {"vsl:gitRevision", VSL_GIT_REVISION}};
   write_exr(o.exr, r.image, meta);
   write_png(o.png, r.image, o.exposure);
 
   if (!o.stats.empty()) {
     nlohmann::json j;
     j["scene"] = o.scene;
-    j["device"] = ctx.device_name();
+    j["device"] = device;
     j["git_revision"] = VSL_GIT_REVISION;
     j["resolution"] = {{"width", o.render.width}, {"height", o.render.height}};
     const RenderSettings& rs = o.render;
@@ -116,13 +171,18 @@ int cmd_render(const Options& o) {
     j["host_seconds"] = host;
     j["seconds"] = {{"load", t_load}, {"render", t_render}, {"total", seconds_since(t0)}};
     j["nonfinite_values"] = nonfinite;
-    j["validation_messages"] = ctx.validation_messages();
+    j["validation_messages"] = ctx ? ctx->validation_messages() : 0;
+    if (cpu)
+      j["path_tracer"] = {{"passes", pt.passes},
+                          {"paths", pt.paths},
+                          {"paths_per_second", pt.seconds > 0.0 ? double(pt.paths) / pt.seconds : 0.0},
+                          {"interrupted", g_interrupted.load()}};
     write_text(o.stats, j.dump(2) + "\n");
   }
   if (!o.render.quiet)
     std::fprintf(stderr, "vsl: wrote %s and %s (%dx%d, %.2f s)\n", o.exr.c_str(), o.png.c_str(),
                  o.render.width, o.render.height, seconds_since(t0));
-  return validation_status(ctx.validation_messages());
+  return ctx ? validation_status(ctx->validation_messages()) : 0;
 }
 
 int cmd_devices(const Options&) {

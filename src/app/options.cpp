@@ -67,7 +67,8 @@ Method parse_method(const std::string& v) {
   if (v == "vpl") return Method::Vpl;
   if (v == "vpl-clamped") return Method::VplClamped;
   if (v == "direct") return Method::Direct;
-  fail("--method: unknown method '", v, "' (vsl, vpl, vpl-clamped, direct)");
+  if (v == "pt") return Method::Pt;
+  fail("--method: unknown method '", v, "' (vsl, vpl, vpl-clamped, direct, pt)");
 }
 
 std::string stem(const std::string& scene) {
@@ -88,7 +89,8 @@ std::string usage(const std::string& command) {
         "  --png FILE           PNG output (default: the EXR path with .png)\n"
         "  --res WxH            image size in pixels (default 512x512)\n"
         "  --method M           vsl (default), vpl (glossy emission, no clamp),\n"
-        "                       vpl-clamped (diffuse emission and --clamp), direct\n"
+        "                       vpl-clamped (diffuse emission and --clamp), direct,\n"
+        "                       pt (the CPU reference path tracer)\n"
         "  --lights N           virtual lights to trace (default 10000)\n"
         "  --rows R             MRCS rows: sampled pixels (default 300)\n"
         "  --cols C             MRCS columns: representative lights; 0 = all (default 300)\n"
@@ -97,7 +99,9 @@ std::string usage(const std::string& command) {
         "  --vsl-samples M      multiplier of the VSL sample count (default 1)\n"
         "  --clamp X            vpl-clamped: largest RGB contribution per light (default 0.01)\n"
         "  --indirect-only      leave out the direct light (bounce-0 lights)\n"
-        "  --spp N              jittered samples per pixel (default 1)\n"
+        "  --spp N              jittered samples per pixel (default 1; pt: passes)\n"
+        "  --time-limit T       pt: stop after T seconds (at a whole pass)\n"
+        "  --checkpoint K       pt: write the outputs every K passes\n"
         "  --seed S             random seed (default 1)\n"
         "  --area-samples M     direct: point samples over the area lights (default 64)\n"
         "  --shadow-res P       shadow-map resolution (default 512 direct, 256 virtual lights)\n"
@@ -181,7 +185,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--stats") o.stats = value();
     else if (a == "--device") o.device = value();
     else if (a == "--res") parse_res(value(), r.width, r.height);
-    else if (a == "--spp") r.spp = int(parse_int(a, value(), 1, 4096));
+    else if (a == "--spp") r.spp = int(parse_int(a, value(), 1, 1 << 20));
     else if (a == "--seed") r.seed = std::uint64_t(parse_int(a, value(), 0, std::numeric_limits<long long>::max()));
     else if (a == "--area-samples") r.area_samples = int(parse_int(a, value(), 0, 1 << 20));
     else if (a == "--shadow-res") r.shadow_resolution = r.light_shadow_resolution = int(parse_int(a, value(), 16, 16384));
@@ -191,6 +195,8 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--vsl-samples") r.vsl_samples = parse_float(a, value(), 1e-3, 64.0);
     else if (a == "--clamp") r.clamp = parse_float(a, value(), 1e-12, 1e12);
     else if (a == "--indirect-only") r.indirect_only = true;
+    else if (a == "--time-limit") r.time_limit = parse_float(a, value(), 1e-3, 1e7);
+    else if (a == "--checkpoint") r.checkpoint = int(parse_int(a, value(), 1, 1 << 24));
     else if (a == "--exposure") o.exposure = parse_float(a, value(), -64.0, 64.0);
     else if (a == "--validate") o.validate = true;
     else if (a == "--lights") o.lights = std::uint64_t(parse_int(a, value(), 1, 100000000));

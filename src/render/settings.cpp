@@ -8,6 +8,7 @@ const char* method_name(Method m) {
     case Method::Vpl: return "vpl";
     case Method::VplClamped: return "vpl-clamped";
     case Method::Direct: return "direct";
+    case Method::Pt: return "pt";
   }
   return "?";
 }

@@ -8,7 +8,7 @@
 
 namespace vsl {
 
-enum class Method { Vsl, Vpl, VplClamped, Direct };
+enum class Method { Vsl, Vpl, VplClamped, Direct, Pt };
 
 const char* method_name(Method m);
 
@@ -26,6 +26,10 @@ struct RenderSettings {
   int light_shadow_resolution = 256;  // shadow maps of virtual lights and rows
   std::uint64_t cluster_seed = 1;     // MRCS rows and representatives
   float mrcs_uniform_mix = 0.05f;     // defensive share of uniform picks per cluster
+  // The CPU reference path tracer (method pt): --spp passes unless
+  // --time-limit seconds pass first; --checkpoint K writes every K passes.
+  double time_limit = 0.0;
+  int checkpoint = 0;
   int width = 512;
   int height = 512;
   int spp = 1;                 // jittered G-buffer samples per pixel

@@ -213,3 +213,41 @@ TEST_F(Cli, EveryMethodRendersCleanly) {
   expect_one_line_error(run_vsl("render --vsl-samples 0 -o " + path("x.exr")), "--vsl-samples");
   expect_one_line_error(run_vsl("render --clamp -1 -o " + path("x.exr")), "--clamp");
 }
+
+// The reference path tracer from the command line: passes, time limit,
+// checkpoints, and Ctrl-C writing what is done instead of losing it.
+TEST_F(Cli, PathTracerPassesTimeLimitCheckpointsAndInterrupt) {
+  const std::string exr = path("pt.exr"), stats = path("pt.json");
+  auto r = run_vsl("render cornell --method pt --spp 6 --res 24x16 --quiet -o " + exr + " --stats " + stats);
+  ASSERT_EQ(r.status, 0) << r.output;
+  {
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["path_tracer"]["passes"].get<int>(), 6);
+    EXPECT_EQ(j["path_tracer"]["paths"].get<long>(), 6 * 24 * 16);
+    EXPECT_GT(j["path_tracer"]["paths_per_second"].get<double>(), 0.0);
+    EXPECT_EQ(vsl::read_exr(exr).count_nonfinite(), 0u);
+  }
+  r = run_vsl("render cornell --method pt --spp 1000000 --time-limit 0.5 --res 24x16 --quiet -o " + exr +
+              " --stats " + stats);
+  ASSERT_EQ(r.status, 0) << r.output;
+  {
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_LT(j["path_tracer"]["passes"].get<long>(), 1000000);
+    EXPECT_LT(j["seconds"]["render"].get<double>(), 30.0);
+  }
+  // Interrupted: the outputs appear, complete, with the passes done.
+  const std::string ie = path("int.exr"), is = path("int.json");
+  const std::string cmd = "sh -c \"'" VSL_BINARY "' render cornell --method pt --spp 1000000 --res 32x32 --quiet "
+                          "--checkpoint 50 -o " + ie + " --stats " + is + " & pid=\\$!; sleep 1; kill -INT \\$pid; wait \\$pid\"";
+  const int st = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(st), 0);
+  std::ifstream in(is);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["path_tracer"]["interrupted"].get<bool>());
+  EXPECT_GT(j["path_tracer"]["passes"].get<int>(), 0);
+  EXPECT_EQ(vsl::read_exr(ie).width, 32);
+  expect_one_line_error(run_vsl("render --method pt --time-limit 0 -o " + path("x.exr")), "--time-limit");
+  expect_one_line_error(run_vsl("render --method pt --checkpoint 0 -o " + path("x.exr")), "--checkpoint");
+}
