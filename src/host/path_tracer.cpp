@@ -207,7 +207,9 @@ PathTraceResult path_trace(const Scene& scene, const RayScene& rays, const PathT
         std::chrono::duration<double>(Clock::now() - t0).count() >= opt.time_limit)
       break;
     // The raster path's jitter: the pixel centre for one sample, else R2.
-    const glm::vec2 j = pixel_jitter(uint32_t(pass), uint32_t(total), opt.seed);
+    const glm::vec2 j = opt.pixel_positions > 0
+                            ? pixel_jitter(uint32_t(pass % opt.pixel_positions), uint32_t(opt.pixel_positions), opt.seed)
+                            : pixel_jitter(uint32_t(pass), uint32_t(total), opt.seed);
     tbb::parallel_for(0, H, [&](int y) {
       for (int x = 0; x < W; ++x) {
         const std::uint64_t pixel = std::uint64_t(y) * W + x;

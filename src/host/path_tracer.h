@@ -28,6 +28,10 @@ struct PathTracerOptions {
   std::function<void(const Image&, int passes)> on_checkpoint;
   std::function<void(int passes, int total)> on_progress;
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to finish after the current pass
+  // Subpixel positions: 0 = a new one every pass (the box-filtered pixel);
+  // S > 0 = cycle through the raster path's S positions for --spp S (1 =
+  // pixel centres), so the reference matches a GPU render pixel for pixel.
+  int pixel_positions = 0;
 };
 
 struct PathTraceResult {
