@@ -6,3 +6,6 @@ set_target_properties(vsl-radius-sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMA
 add_executable(vsl-render-sweep render_sweep.cpp)
 target_link_libraries(vsl-render-sweep PRIVATE vsl_render vsl_host)
 set_target_properties(vsl-render-sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_executable(vsl-tradeoff tradeoff.cpp)
+target_link_libraries(vsl-tradeoff PRIVATE vsl_render vsl_host)
+set_target_properties(vsl-tradeoff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

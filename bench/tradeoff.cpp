@@ -1,0 +1,183 @@
+// The speed/accuracy trade (issue 5): error against time for every method
+// on one scene, against a converged path-traced reference (cached).
+//
+// Each method runs its main knobs: the path tracer its passes; VSL its light
+// and column counts, radius scale and sample multiplier; clamped VPL its
+// light count and clamp; plus unclamped VPL. Every image is compared with the
+// reference by relMSE, (x - r)^2 / (r^2 + 0.01) averaged over pixels and RGB.
+// All renders sample pixel centres (one raster sample per pixel), and so
+// does the reference, so the images compare pixel for pixel.
+//
+//   vsl-tradeoff SCENE [--res N] [--ref-spp N] [--out DIR] [--seeds S]
+// writes DIR/tradeoff-SCENE.csv and caches DIR/reference-SCENE-N-SPP.exr.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/image.h"
+#include "core/metrics.h"
+#include "gpu/context.h"
+#include "host/path_tracer.h"
+#include "render/many_light.h"
+#include "scene/builtin.h"
+
+using namespace vsl;
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct Row {
+  std::string method, label;
+  std::uint64_t lights = 0;
+  int cols = 0, spp = 0;
+  float clamp = 0, radius_scale = 1, vsl_samples = 1;
+  int seed = 1;
+  double seconds = 0;
+  Metrics m;
+};
+
+Image path_traced(const Scene& scene, int res, int spp, std::uint64_t seed, double* seconds) {
+  const auto t = Clock::now();
+  const RayScene rays(scene);
+  PathTracerOptions po;
+  po.width = po.height = res;
+  po.spp = spp;
+  po.seed = seed;
+  po.pixel_positions = 1;
+  Image img = path_trace(scene, rays, po).image;
+  *seconds = since(t);
+  return img;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::string scene_name = "cornell-glossy", out_dir = "tradeoff";
+    int res = 128, ref_spp = 8192, seeds = 2;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto next = [&]() -> std::string {
+        if (i + 1 >= argc) fail(a, ": missing value");
+        return argv[++i];
+      };
+      if (a == "--res") res = std::atoi(next().c_str());
+      else if (a == "--ref-spp") ref_spp = std::atoi(next().c_str());
+      else if (a == "--out") out_dir = next();
+      else if (a == "--seeds") seeds = std::atoi(next().c_str());
+      else if (a[0] != '-') scene_name = a;
+      else fail("unknown option '", a, "'");
+    }
+    if (res < 8 || ref_spp < 1 || seeds < 1) fail("bad sizes");
+    fs::create_directories(out_dir);
+    const Scene scene = load_scene(scene_name);
+    const std::string stem = fs::path(scene_name).stem().string();
+
+    // The reference, cached by scene, size and passes.
+    const std::string ref_path = cat(out_dir, "/reference-", stem, "-", res, "-", ref_spp, ".exr");
+    Image ref;
+    if (fs::exists(ref_path)) {
+      ref = read_exr(ref_path);
+      std::fprintf(stderr, "reference: %s (cached)\n", ref_path.c_str());
+    } else {
+      double t = 0;
+      std::fprintf(stderr, "reference: path tracing %d passes at %dx%d...\n", ref_spp, res, res);
+      ref = path_traced(scene, res, ref_spp, 987654321, &t);
+      write_exr(ref_path, ref, {{"vsl:scene", scene_name}, {"vsl:passes", std::to_string(ref_spp)}});
+      std::fprintf(stderr, "reference: %.1f s\n", t);
+    }
+
+    std::vector<Row> rows;
+    auto report = [&](const Row& r) {
+      rows.push_back(r);
+      std::fprintf(stderr, "%-12s %-28s %8.2f s  relMSE %.5f  energy %.3f\n", r.method.c_str(), r.label.c_str(), r.seconds,
+                   r.m.relmse, r.m.luminance_ratio);
+    };
+    // Path tracer: its passes.
+    for (int spp : {1, 4, 16, 64, 256, 1024})
+      for (int s = 1; s <= seeds; ++s) {
+        Row r;
+        r.method = "pt";
+        r.label = cat("spp ", spp);
+        r.spp = spp;
+        r.seed = s;
+        const Image img = path_traced(scene, res, spp, std::uint64_t(s), &r.seconds);
+        r.m = compare_images(img, ref, 0.01);
+        report(r);
+      }
+    // The many-light methods on the GPU.
+    ContextOptions co;
+    co.quiet = true;
+    Context ctx(co);
+    struct Knobs {
+      Method method;
+      std::uint64_t lights;
+      int cols;
+      float clamp, radius_scale, vsl_samples;
+    };
+    const Knobs knobs[] = {
+        {Method::Vsl, 1000, 100, 0, 1, 1},     {Method::Vsl, 2500, 300, 0, 1, 1},
+        {Method::Vsl, 10000, 300, 0, 1, 1},    {Method::Vsl, 10000, 1000, 0, 1, 1},
+        {Method::Vsl, 40000, 1000, 0, 1, 1},   {Method::Vsl, 10000, 300, 0, 0.5f, 1},
+        {Method::Vsl, 10000, 300, 0, 2, 1},    {Method::Vsl, 10000, 300, 0, 1, 2},
+        {Method::VplClamped, 2500, 300, 0.01f, 1, 1}, {Method::VplClamped, 10000, 300, 0.01f, 1, 1},
+        {Method::VplClamped, 10000, 300, 0.1f, 1, 1}, {Method::VplClamped, 40000, 1000, 0.01f, 1, 1},
+        {Method::Vpl, 10000, 300, 0, 1, 1},    {Method::Vpl, 40000, 1000, 0, 1, 1},
+    };
+    for (const Knobs& k : knobs)
+      for (int s = 1; s <= seeds; ++s) {
+        RenderSettings rs;
+        rs.width = rs.height = res;
+        rs.quiet = true;
+        rs.method = k.method;
+        rs.lights = k.lights;
+        rs.cols = k.cols;
+        rs.clamp = k.clamp;
+        rs.radius_scale = k.radius_scale;
+        rs.vsl_samples = k.vsl_samples;
+        rs.seed = rs.cluster_seed = std::uint64_t(s);
+        const auto t = Clock::now();
+        const RenderResult out = render(ctx, scene, rs);
+        Row r;
+        r.seconds = since(t);
+        r.method = method_name(k.method);
+        r.lights = k.lights;
+        r.cols = k.cols;
+        r.clamp = k.clamp;
+        r.radius_scale = k.radius_scale;
+        r.vsl_samples = k.vsl_samples;
+        r.seed = s;
+        r.label = cat(k.lights, " lights, ", k.cols, " cols");
+        if (k.method == Method::VplClamped) r.label += cat(", clamp ", k.clamp);
+        if (k.radius_scale != 1) r.label += cat(", radius x", k.radius_scale);
+        if (k.vsl_samples != 1) r.label += cat(", samples x", k.vsl_samples);
+        r.m = compare_images(out.image, ref, 0.01);
+        report(r);
+      }
+
+    std::string csv = "scene,method,label,lights,cols,spp,clamp,radius_scale,vsl_samples,seed,seconds,relmse,rmse,smape,"
+                      "luminance_ratio,device\n";
+    for (const Row& r : rows)
+      csv += cat(stem, ",", r.method, ",\"", r.label, "\",", r.lights, ",", r.cols, ",", r.spp, ",", r.clamp, ",",
+                 r.radius_scale, ",", r.vsl_samples, ",", r.seed, ",", r.seconds, ",", r.m.relmse, ",", r.m.rmse, ",",
+                 r.m.smape, ",", r.m.luminance_ratio, ",\"", ctx.device_name(), "\"\n");
+    const std::string csv_path = cat(out_dir, "/tradeoff-", stem, ".csv");
+    AtomicFile f(csv_path);
+    f.write(csv.data(), csv.size());
+    f.commit();
+    std::printf("wrote %s\n", csv_path.c_str());
+    return 0;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "vsl-tradeoff: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""Plots error against time per method, and writes the equal-time and
+time-to-equal-error tables, from the CSVs of build/vsl-tradeoff.
+
+    python3 tools/plot_tradeoff.py build/tradeoff/tradeoff-*.csv --out docs/images --table docs/tradeoff.md
+
+Per configuration the seeds are averaged (median of time, mean of relMSE).
+Equal time: the path tracer's relMSE at the VSL configuration's time,
+interpolated log-log between its runs (or extrapolated with its 1/t slope).
+Time to equal error: the path-tracer time that reaches the VSL's relMSE, by
+the same interpolation; the ratio is PT time / VSL time.
+"""
+import argparse
+import csv
+import math
+import os
+import statistics
+import sys
+from collections import defaultdict
+
+
+def load(paths):
+    rows = []
+    for p in paths:
+        with open(p, newline="") as f:
+            rows.extend(csv.DictReader(f))
+    return rows
+
+
+def summarise(rows):
+    groups = defaultdict(list)
+    for r in rows:
+        groups[(r["scene"], r["method"], r["label"])].append(r)
+    out = []
+    for (scene, method, label), rs in groups.items():
+        out.append({
+            "scene": scene, "method": method, "label": label,
+            "seconds": statistics.median(float(r["seconds"]) for r in rs),
+            "relmse": statistics.fmean(float(r["relmse"]) for r in rs),
+            "energy": statistics.fmean(float(r["luminance_ratio"]) for r in rs),
+            "device": rs[0].get("device", ""),
+        })
+    return out
+
+
+def pt_curve(points):
+    pts = sorted((p["seconds"], p["relmse"]) for p in points if p["relmse"] > 0)
+    return pts
+
+
+def interp_loglog(pts, x, xi, yi):
+    """y at x on the log-log polyline through pts (x index xi, y index yi);
+    outside it, extrapolate with the Monte Carlo slope -1."""
+    pts = sorted(pts, key=lambda p: p[xi])
+    lx = math.log(x)
+    if lx <= math.log(pts[0][xi]):
+        a = pts[0]
+        return a[yi] * (a[xi] / x)
+    if lx >= math.log(pts[-1][xi]):
+        a = pts[-1]
+        return a[yi] * (a[xi] / x)
+    for a, b in zip(pts, pts[1:]):
+        if math.log(a[xi]) <= lx <= math.log(b[xi]):
+            t = (lx - math.log(a[xi])) / (math.log(b[xi]) - math.log(a[xi]))
+            return math.exp(math.log(a[yi]) + t * (math.log(b[yi]) - math.log(a[yi])))
+    return float("nan")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("csv", nargs="+")
+    ap.add_argument("--out", default="docs/images")
+    ap.add_argument("--table", default="docs/tradeoff.md")
+    args = ap.parse_args()
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    summary = summarise(load(args.csv))
+    scenes = sorted({s["scene"] for s in summary})
+    colors = {"pt": "#444444", "vsl": "#d62728", "vpl-clamped": "#1f77b4", "vpl": "#2ca02c"}
+    names = {"pt": "path tracer (CPU)", "vsl": "VSL (GPU)", "vpl-clamped": "clamped VPL (GPU)", "vpl": "VPL (GPU)"}
+    lines = ["# Speed against accuracy", "",
+             "Made by `bash tools/tradeoff.sh`; relMSE against a converged path-traced reference, "
+             "time of one render, medians over seeds. Device: " + (summary[0]["device"] if summary else "?") + ".", ""]
+    os.makedirs(args.out, exist_ok=True)
+    for scene in scenes:
+        rows = [s for s in summary if s["scene"] == scene]
+        fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=110)
+        for method in ["pt", "vsl", "vpl-clamped", "vpl"]:
+            pts = sorted((r["seconds"], r["relmse"], r["label"]) for r in rows if r["method"] == method)
+            if not pts:
+                continue
+            if method == "pt":
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], "-o", color=colors[method], label=names[method])
+            else:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], "o", color=colors[method], label=names[method])
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("render time (s)")
+        ax.set_ylabel("relMSE against the reference")
+        ax.set_title(scene)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend()
+        fig.tight_layout()
+        png = os.path.join(args.out, f"tradeoff-{scene}.png")
+        fig.savefig(png)
+        plt.close(fig)
+
+        pt = [(r["seconds"], r["relmse"]) for r in rows if r["method"] == "pt" and r["relmse"] > 0]
+        lines += [f"## {scene}", "", f"![error against time, {scene}](images/tradeoff-{scene}.png)", "",
+                  "| method | configuration | time (s) | relMSE | energy kept | PT relMSE at equal time | ratio | PT time to equal error | speed-up |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        for r in sorted(rows, key=lambda r: (r["method"], r["seconds"])):
+            if r["method"] == "pt":
+                lines.append(f"| pt | {r['label']} | {r['seconds']:.2f} | {r['relmse']:.5f} | {r['energy']:.3f} | | | | |")
+                continue
+            if len(pt) >= 2:
+                e_pt = interp_loglog(pt, r["seconds"], 0, 1)
+                t_pt = interp_loglog([(e, t) for t, e in pt], r["relmse"], 0, 1)
+                lines.append(f"| {r['method']} | {r['label']} | {r['seconds']:.2f} | {r['relmse']:.5f} | {r['energy']:.3f} "
+                             f"| {e_pt:.5f} | {r['relmse'] / e_pt:.2f} | {t_pt:.1f} | {t_pt / r['seconds']:.1f}x |")
+        lines.append("")
+    os.makedirs(os.path.dirname(args.table) or ".", exist_ok=True)
+    with open(args.table + ".tmp", "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(args.table + ".tmp", args.table)
+    print(f"wrote {args.table} and {len(scenes)} plot(s) in {args.out}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
