@@ -63,7 +63,7 @@ Image path_traced(const Scene& scene, int res, int spp, std::uint64_t seed, doub
 int main(int argc, char** argv) {
   try {
     std::string scene_name = "cornell-glossy", out_dir = "tradeoff";
-    int res = 128, ref_spp = 8192, seeds = 2;
+    int res = 128, ref_spp = 8192, seeds = 3;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       auto next = [&]() -> std::string {
@@ -129,6 +129,9 @@ int main(int argc, char** argv) {
         {Method::Vsl, 10000, 300, 0, 1, 1},    {Method::Vsl, 10000, 1000, 0, 1, 1},
         {Method::Vsl, 40000, 1000, 0, 1, 1},   {Method::Vsl, 10000, 300, 0, 0.5f, 1},
         {Method::Vsl, 10000, 300, 0, 2, 1},    {Method::Vsl, 10000, 300, 0, 1, 2},
+        {Method::Vsl, 10000, 300, 0, 3, 1},    {Method::Vsl, 10000, 300, 0, 4, 1},
+        {Method::Vsl, 2500, 300, 0, 2, 1},     {Method::Vsl, 40000, 1000, 0, 2, 1},
+        {Method::Vsl, 40000, 1000, 0, 4, 1},   {Method::Vsl, 10000, 1000, 0, 2, 1},
         {Method::VplClamped, 2500, 300, 0.01f, 1, 1}, {Method::VplClamped, 10000, 300, 0.01f, 1, 1},
         {Method::VplClamped, 10000, 300, 0.1f, 1, 1}, {Method::VplClamped, 40000, 1000, 0.01f, 1, 1},
         {Method::Vpl, 10000, 300, 0, 1, 1},    {Method::Vpl, 40000, 1000, 0, 1, 1},
@@ -158,7 +161,7 @@ int main(int argc, char** argv) {
         r.seed = s;
         r.label = cat(k.lights, " lights, ", k.cols, " cols");
         if (k.method == Method::VplClamped) r.label += cat(", clamp ", k.clamp);
-        if (k.radius_scale != 1) r.label += cat(", radius x", k.radius_scale);
+        if (k.method == Method::Vsl) r.label += cat(", radius scale ", k.radius_scale);
         if (k.vsl_samples != 1) r.label += cat(", samples x", k.vsl_samples);
         r.m = compare_images(out.image, ref, 0.01);
         report(r);

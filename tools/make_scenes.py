@@ -1,248 +1,41 @@
 #!/usr/bin/env python3
-"""Writes the shipped Cornell box scenes as single-file glTF 2.0 assets.
+"""Writes the shipped scenes as single-file glTF 2.0 assets.
 
     python3 tools/make_scenes.py [outdir]      (default: the repository's assets/)
 
-The geometry is the published Cornell box data (Cornell University Program of
-Computer Graphics), given in millimetres with +y up and the camera looking
-along +z. glTF wants metres and a camera looking down -Z, so every point is
-scaled by 0.001 and rotated 180 degrees about y: (x, y, z) -> (-x, y, -z).
-A rotation, not a mirror, so windings and handedness survive.
+cornell and cornell-glossy are the published Cornell box (tools/scenes/cornell.py);
+tableau, hall and furnace are procedural (tools/scenes/*.py). assets/README.md
+says what each one tests.
 
 The output is deterministic (the committed assets are checked against it by
 tests/assets/regenerate_test.cpp): insertion-ordered JSON, floats rounded to
-6 significant digits before they are packed or printed.
+6 significant digits before they are packed or printed. Every scene checks its
+own windings (glTF front faces are counter-clockwise) before it is written.
 """
 
-import base64
-import json
-import math
 import os
-import struct
 import sys
 
-MM = 0.001
+sys.dont_write_bytecode = True  # the regeneration test runs this from the source tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-# Quads in millimetres, vertices in the published order. Every box quad is
-# counter-clockwise seen from inside the box (glTF front faces), which
-# Mesh.add_quad checks.
-LIGHT = [(343.0, 548.3, 227.0), (343.0, 548.3, 332.0), (213.0, 548.3, 332.0), (213.0, 548.3, 227.0)]
-BOX = [  # (name, quad)
-    ("floor", [(552.8, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 559.2), (549.6, 0.0, 559.2)]),
-    ("ceiling", [(556.0, 548.8, 0.0), (556.0, 548.8, 559.2), (0.0, 548.8, 559.2), (0.0, 548.8, 0.0)]),
-    ("back_wall", [(549.6, 0.0, 559.2), (0.0, 0.0, 559.2), (0.0, 548.8, 559.2), (556.0, 548.8, 559.2)]),
-    ("right_wall", [(0.0, 0.0, 559.2), (0.0, 0.0, 0.0), (0.0, 548.8, 0.0), (0.0, 548.8, 559.2)]),  # image right
-    ("left_wall", [(552.8, 0.0, 0.0), (549.6, 0.0, 559.2), (556.0, 548.8, 559.2), (556.0, 548.8, 0.0)]),
+from scenes import cornell, furnace, hall, tableau  # noqa: E402
+
+SCENES = [
+    ("cornell.gltf", cornell.cornell),
+    ("cornell-glossy.gltf", cornell.cornell_glossy),
+    ("tableau.gltf", tableau.scene),
+    ("hall.gltf", hall.scene),
+    ("furnace.gltf", furnace.scene),
 ]
-# Blocks: top height and the top's corners (x, z) in order; sides drop to y = 0.
-SHORT_BLOCK = (165.0, [(130.0, 65.0), (82.0, 225.0), (240.0, 272.0), (290.0, 114.0)])
-TALL_BLOCK = (330.0, [(423.0, 247.0), (265.0, 296.0), (314.0, 456.0), (472.0, 406.0)])
-
-CAMERA_MM = (278.0, 273.0, -800.0)
-YFOV = 2.0 * math.atan(0.0125 / 0.035)  # 35 mm lens, 25 mm film: 39.31 degrees
-
-WHITE = (0.725, 0.71, 0.68)
-RED = (0.63, 0.065, 0.05)
-GREEN = (0.14, 0.45, 0.091)
-LIGHT_RADIANCE = (17.0, 12.0, 4.0)
-
-ANISOTROPY = "KHR_materials_anisotropy"
-EMISSIVE_STRENGTH = "KHR_materials_emissive_strength"
-
-FLOAT, UNSIGNED_SHORT = 5126, 5123
-ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
-
-
-def check(ok, message):
-    if not ok:  # not assert: python3 -O would skip it
-        sys.exit(f"make_scenes.py: {message}")
-
-
-def rnd(v):
-    return float(f"{v:.6g}") + 0.0  # + 0.0 turns -0.0 into 0.0
-
-
-def sub(a, b):
-    return tuple(x - y for x, y in zip(a, b))
-
-
-def dot(a, b):
-    return sum(x * y for x, y in zip(a, b))
-
-
-def cross(a, b):
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
-def normalize(a):
-    n = math.sqrt(dot(a, a))
-    check(n > 0.0, "degenerate triangle")
-    return tuple(x / n for x in a)
-
-
-def centroid(points):
-    return tuple(sum(p[i] for p in points) / len(points) for i in range(3))
-
-
-def to_gltf(p):
-    x, y, z = p
-    return (rnd(-x * MM), rnd(y * MM), rnd(-z * MM))
-
-
-class Mesh:
-    """Triangles with their own vertices, so every triangle has its exact
-    geometric normal (flat shading; the published left wall is not planar)."""
-
-    def __init__(self, name):
-        self.name = name
-        self.positions, self.normals, self.uvs = [], [], []
-
-    def add_quad(self, quad_mm, outward):
-        """outward(normal, triangle_centroid) must hold for both triangles."""
-        q = [to_gltf(p) for p in quad_mm]
-        # Brushing direction for anisotropy: u runs along the first edge.
-        t = normalize(sub(q[1], q[0]))
-        b = cross(normalize(cross(sub(q[1], q[0]), sub(q[2], q[0]))), t)
-        for tri in ((q[0], q[1], q[2]), (q[0], q[2], q[3])):
-            n = normalize(cross(sub(tri[1], tri[0]), sub(tri[2], tri[0])))  # CCW front face
-            check(outward(n, centroid(tri)), f"{self.name}: front face points the wrong way")
-            for p in tri:
-                self.positions.append(p)
-                self.normals.append(tuple(rnd(c) for c in n))
-                d = sub(p, q[0])
-                self.uvs.append((rnd(dot(d, t)), rnd(dot(d, b))))
-
-
-def block_mesh(name, block):
-    top_y, corners = block
-    top = [(x, top_y, z) for x, z in corners]
-    bottom = [(x, 0.0, z) for x, z in corners]
-    mid = to_gltf(centroid(top + bottom))
-    faces = [top]
-    for i in range(4):  # each top edge a -> b dropped to the floor
-        j = (i + 1) % 4
-        faces.append([top[j], top[i], bottom[i], bottom[j]])
-    mesh = Mesh(name)
-    for face in faces:
-        mesh.add_quad(face, lambda n, c: dot(n, sub(c, mid)) > 0.0)
-    return mesh
-
-
-def box_meshes():
-    centre = to_gltf(centroid([p for _, quad in BOX for p in quad]))
-    light = Mesh("light")
-    light.add_quad(LIGHT, lambda n, c: n[1] < -0.999)  # faces straight down
-    meshes = [light]
-    for name, quad in BOX:
-        mesh = Mesh(name)
-        mesh.add_quad(quad, lambda n, c: dot(n, sub(centre, c)) > 0.0)
-        meshes.append(mesh)
-    meshes.append(block_mesh("short_block", SHORT_BLOCK))
-    meshes.append(block_mesh("tall_block", TALL_BLOCK))
-    return meshes
-
-
-def material(name, base, metallic, roughness, extensions=None, emissive=None):
-    m = {"name": name,
-         "pbrMetallicRoughness": {"baseColorFactor": [rnd(c) for c in base] + [1.0],
-                                  "metallicFactor": float(metallic), "roughnessFactor": float(roughness)}}
-    if emissive:
-        m["emissiveFactor"] = [rnd(c) for c in emissive]
-    if extensions:
-        m["extensions"] = extensions
-    return m
-
-
-def light_material():
-    peak = max(LIGHT_RADIANCE)
-    return material("light", (0.0, 0.0, 0.0), 0, 1, emissive=[c / peak for c in LIGHT_RADIANCE],
-                    extensions={EMISSIVE_STRENGTH: {"emissiveStrength": peak}})
-
-
-class Buffer:
-    def __init__(self):
-        self.data, self.views, self.accessors = bytearray(), [], []
-
-    def add(self, fmt, rows, gltf_type, component, target, bounds=False):
-        start = len(self.data)
-        for row in rows:
-            self.data += struct.pack("<" + fmt * len(row), *row)
-        self.views.append({"buffer": 0, "byteOffset": start, "byteLength": len(self.data) - start,
-                           "target": target})
-        while len(self.data) % 4:  # keep every view 4-byte aligned
-            self.data.append(0)
-        acc = {"bufferView": len(self.views) - 1, "componentType": component, "count": len(rows),
-               "type": gltf_type}
-        if bounds:  # required for POSITION by the glTF spec
-            acc["min"] = [min(r[i] for r in rows) for i in range(len(rows[0]))]
-            acc["max"] = [max(r[i] for r in rows) for i in range(len(rows[0]))]
-        self.accessors.append(acc)
-        return len(self.accessors) - 1
-
-
-def gltf(scene_name, materials, assign, uv_meshes=()):
-    """assign: mesh name -> material name (default "white"); uv_meshes get TEXCOORD_0."""
-    names = [m["name"] for m in materials]
-    meshes = box_meshes()
-    buf = Buffer()
-    gl_meshes, nodes = [], [{"name": "camera", "camera": 0, "translation": list(to_gltf(CAMERA_MM))}]
-    for mesh in meshes:
-        attrs = {"POSITION": buf.add("f", mesh.positions, "VEC3", FLOAT, ARRAY_BUFFER, bounds=True),
-                 "NORMAL": buf.add("f", mesh.normals, "VEC3", FLOAT, ARRAY_BUFFER)}
-        if mesh.name in uv_meshes:
-            attrs["TEXCOORD_0"] = buf.add("f", mesh.uvs, "VEC2", FLOAT, ARRAY_BUFFER)
-        indices = buf.add("H", [(i,) for i in range(len(mesh.positions))], "SCALAR", UNSIGNED_SHORT,
-                          ELEMENT_ARRAY_BUFFER)
-        gl_meshes.append({"name": mesh.name, "primitives": [
-            {"attributes": attrs, "indices": indices, "material": names.index(assign.get(mesh.name, "white"))}]})
-        nodes.append({"name": mesh.name, "mesh": len(gl_meshes) - 1})
-
-    used = sorted({ext for m in materials for ext in m.get("extensions", {})})
-    doc = {"asset": {"version": "2.0", "generator": "vsl tools/make_scenes.py",
-                     "extras": {"source": "Cornell box data, Cornell University Program of Computer Graphics"}},
-           "extensionsUsed": used,
-           "scene": 0,
-           "scenes": [{"name": scene_name, "nodes": list(range(len(nodes)))}],
-           "nodes": nodes,
-           "cameras": [{"name": "camera", "type": "perspective",
-                        "perspective": {"yfov": rnd(YFOV), "aspectRatio": 1.0, "znear": 0.01}}],
-           "meshes": gl_meshes,
-           "materials": materials,
-           "accessors": buf.accessors,
-           "bufferViews": buf.views,
-           "buffers": [{"byteLength": len(buf.data),
-                        "uri": "data:application/octet-stream;base64," + base64.b64encode(buf.data).decode()}]}
-    return json.dumps(doc, indent=1) + "\n"
-
-
-def diffuse(name, rgb):
-    return material(name, rgb, 0, 1)
-
-
-WALLS = {"light": "light", "left_wall": "red", "right_wall": "green"}
-
-
-def cornell():
-    return gltf("cornell", [diffuse("white", WHITE), diffuse("red", RED), diffuse("green", GREEN),
-                            light_material()], WALLS)
-
-
-def cornell_glossy():
-    return gltf("cornell-glossy", [
-        diffuse("white", WHITE), diffuse("red", RED), diffuse("green", GREEN), light_material(),
-        material("rough_metal", (0.8, 0.75, 0.65), 1, 0.3),  # light grey-gold
-        material("glossy_white", WHITE, 0, 0.15),  # dielectric: coloured diffuse under a clear gloss
-        material("brushed_metal", (0.91, 0.92, 0.92), 1, 0.35,  # aluminium-like
-                 extensions={ANISOTROPY: {"anisotropyStrength": 0.8, "anisotropyRotation": 0.0}}),
-    ], WALLS | {"floor": "rough_metal", "tall_block": "glossy_white", "short_block": "brushed_metal"},
-        uv_meshes=("short_block",))
 
 
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     outdir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "..", "assets")
     os.makedirs(outdir, exist_ok=True)
-    for name, text in (("cornell.gltf", cornell()), ("cornell-glossy.gltf", cornell_glossy())):
+    for name, build in SCENES:
+        text = build()
         path = os.path.join(outdir, name)
         with open(path, "w", encoding="utf-8", newline="\n") as f:
             f.write(text)

@@ -95,7 +95,7 @@ std::string usage(const std::string& command) {
         "  --rows R             MRCS rows: sampled pixels (default 300)\n"
         "  --cols C             MRCS columns: representative lights; 0 = all (default 300)\n"
         "  --radius-k K         VSL radius from the K-th nearest light (default 10)\n"
-        "  --radius-scale S     VSL radius = S * that distance (default 1)\n"
+        "  --radius-scale S     VSL radius = S * that distance (default 2)\n"
         "  --vsl-samples M      multiplier of the VSL sample count (default 1)\n"
         "  --clamp X            vpl-clamped: largest RGB contribution per light (default 0.01)\n"
         "  --indirect-only      leave out the direct light (bounce-0 lights)\n"
@@ -120,7 +120,7 @@ std::string usage(const std::string& command) {
         "  --lights N           target number of virtual lights (default 10000)\n"
         "  --seed S             random seed (default 1)\n"
         "  --radius-k K         radius from the K-th nearest light (default 10)\n"
-        "  --radius-scale S     radius = S * that distance (default 1)\n"
+        "  --radius-scale S     radius = S * that distance (default 2)\n"
         "  --radius-constant F  constant radius F * scene bounding radius instead\n"
         "  --json FILE          write the summary as JSON\n"
         "  --quiet              no progress on stderr\n";

@@ -26,7 +26,7 @@ struct Options {
   // Virtual lights (vsl lights; later render --method vsl).
   std::uint64_t lights = 10000;  // --lights: target count of virtual lights
   int radius_k = 10;             // --radius-k
-  float radius_scale = 1.0f;     // --radius-scale
+  float radius_scale = 2.0f;     // --radius-scale (docs/radius.md)
   float radius_constant = 0.0f;  // --radius-constant F: F * scene radius; 0 = k-NN
   std::string json;              // --json
   // vsl compare IMAGE REFERENCE.

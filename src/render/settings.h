@@ -19,7 +19,7 @@ struct RenderSettings {
   int rows = 300;                // MRCS rows (sampled pixels)
   int cols = 300;                // MRCS columns (representatives); 0 = all lights
   int radius_k = 10;
-  float radius_scale = 1.0f;
+  float radius_scale = 2.0f;    // measured with MRCS: docs/radius.md
   float vsl_samples = 1.0f;      // multiplier of the VSL sample count
   float clamp = 0.01f;           // vpl-clamped: largest RGB channel per light
   bool indirect_only = false;    // drop the bounce-0 (direct) lights
