@@ -153,7 +153,7 @@ def spot(name, position, target, intensity, outer, inner, color=(1.0, 1.0, 1.0))
 
 def document(scene_name, meshes, materials, cameras, lights=(), extras=None):
     """meshes: objects with name, material (a material name), positions,
-    normals, uvs (TEXCOORD_0 when has_uv) and indices."""
+    normals, uvs (TEXCOORD_0 when has_uv), indices and optionally tangents."""
     names = [m["name"] for m in materials]
     buf = Buffer()
     nodes = []
@@ -167,6 +167,9 @@ def document(scene_name, meshes, materials, cameras, lights=(), extras=None):
         check(len(mesh.positions) < 65536, f"{mesh.name}: too many vertices for 16-bit indices")
         attrs = {"POSITION": buf.add("f", mesh.positions, "VEC3", FLOAT, ARRAY_BUFFER, bounds=True),
                  "NORMAL": buf.add("f", mesh.normals, "VEC3", FLOAT, ARRAY_BUFFER)}
+        if getattr(mesh, "tangents", None):
+            check(len(mesh.tangents) == len(mesh.positions), f"{mesh.name}: a tangent for every vertex or none")
+            attrs["TANGENT"] = buf.add("f", mesh.tangents, "VEC4", FLOAT, ARRAY_BUFFER)
         if mesh.has_uv:
             attrs["TEXCOORD_0"] = buf.add("f", mesh.uvs, "VEC2", FLOAT, ARRAY_BUFFER)
         indices = buf.add("H", [(i,) for i in mesh.indices], "SCALAR", UNSIGNED_SHORT, ELEMENT_ARRAY_BUFFER)

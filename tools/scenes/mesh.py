@@ -13,11 +13,14 @@ class Mesh:
     def __init__(self, name, material, has_uv=False):
         self.name, self.material, self.has_uv = name, material, has_uv
         self.positions, self.normals, self.uvs, self.indices = [], [], [], []
+        self.tangents = []  # TANGENT (x, y, z, w) when given, one per vertex; else the loader derives them
 
-    def vertex(self, p, n, uv=(0.0, 0.0)):
+    def vertex(self, p, n, uv=(0.0, 0.0), tangent=None):
         self.positions.append(tuple(rnd(c) for c in p))
         self.normals.append(tuple(rnd(c) for c in normalize(n)))
         self.uvs.append((rnd(uv[0]), rnd(uv[1])))
+        if tangent is not None:
+            self.tangents.append(tuple(rnd(c) for c in tangent))
         return len(self.positions) - 1
 
     def tri(self, a, b, c):
@@ -97,24 +100,29 @@ def lathe(mesh, runs, segments, centre=(0.0, 0.0, 0.0), theta0=0.0, theta1=2.0 *
     going down, towards it. A point at r = 0 closes the surface with a fan.
     Point (r, theta) sits at (r cos theta, y, -r sin theta), so theta runs
     counter-clockwise seen from above; u = theta / (2 pi) runs around (the
-    brushing direction), v along the profile (arc length).
+    brushing direction), v along the profile (arc length). TANGENT is written
+    too, exactly along u: tangents derived from the UVs would lean by half a
+    segment at the seam, where only one side's triangles touch a vertex.
     """
     cols = [theta0 + (theta1 - theta0) * i / segments for i in range(segments + 1)]
     for run in runs:
-        seg_n = [normalize((y1 - y0, -(r1 - r0))) for (r0, y0), (r1, y1) in zip(run, run[1:])]
+        seg_d = [normalize((r1 - r0, y1 - y0)) for (r0, y0), (r1, y1) in zip(run, run[1:])]
         arc = [0.0]
         for (r0, y0), (r1, y1) in zip(run, run[1:]):
             arc.append(arc[-1] + math.hypot(r1 - r0, y1 - y0))
         rings = []
         for j, (r, y) in enumerate(run):
-            nr, ny = normalize(add(seg_n[max(j - 1, 0)], seg_n[min(j, len(seg_n) - 1)]))
+            dr, dy = normalize(add(seg_d[max(j - 1, 0)], seg_d[min(j, len(seg_d) - 1)]))
+            nr, ny = dy, -dr  # the profile's right side
             if r == 0.0:  # on the axis: straight up or down
                 nr, ny = 0.0, math.copysign(1.0, ny)
             ring = []
             for th in cols:
                 c, s = math.cos(th), math.sin(th)
                 p = (centre[0] + r * c, centre[1] + y, centre[2] - r * s)
-                ring.append(mesh.vertex(p, (nr * c, ny, -nr * s), (th / (2.0 * math.pi), arc[j])))
+                n, t = (nr * c, ny, -nr * s), (-s, 0.0, -c)  # t = dP/dtheta, unit
+                w = 1.0 if dot(cross(n, t), (dr * c, dy, -dr * s)) >= 0.0 else -1.0  # bitangent along v
+                ring.append(mesh.vertex(p, n, (th / (2.0 * math.pi), arc[j]), t + (w,)))
             rings.append(ring)
         for j in range(len(run) - 1):
             a, b = rings[j], rings[j + 1]

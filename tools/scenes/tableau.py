@@ -27,7 +27,9 @@ BOWL = [[(0.0, 0.0), (0.06, 0.0)],  # foot, facing down
         [(0.165, 0.11), (0.155, 0.11)],  # rim
         [(0.155, 0.11), (0.145, 0.09), (0.125, 0.065), (0.09, 0.04), (0.045, 0.028), (0.0, 0.025)]]  # inside
 SPHERE_R = 0.11
-SPHERE = [[(round(SPHERE_R * math.sin(math.pi * k / 16), 12), -SPHERE_R * math.cos(math.pi * k / 16)) for k in range(17)]]
+# round(): sin(pi) is 1e-16, not 0, and the lathe closes a pole only at r == 0.
+SPHERE = [[(round(SPHERE_R * math.sin(math.pi * k / 16), 12), -SPHERE_R * math.cos(math.pi * k / 16))
+           for k in range(17)]]
 
 
 def scene():
@@ -59,9 +61,9 @@ def scene():
     meshes.append(legs)
 
     for name, mat, profile, (x, y, z) in [
-            ("vase", "brushed_gold", VASE, (-0.4, TOP_Y, -0.12)),
-            ("sphere", "brushed_aluminium", SPHERE, (0.02, TOP_Y + SPHERE_R, 0.12)),
-            ("bowl", "brushed_copper", BOWL, (0.4, TOP_Y, -0.08))]:
+            ("vase", "brushed_gold", VASE, (-0.33, TOP_Y, -0.16)),
+            ("sphere", "brushed_aluminium", SPHERE, (0.0, TOP_Y + SPHERE_R, 0.08)),
+            ("bowl", "brushed_copper", BOWL, (0.33, TOP_Y, -0.12))]:
         m = lathe(Mesh(name, mat, has_uv=True), profile, SEGMENTS, (x, y, z))
         if name == "sphere":
             meshes.append(m.check_faces(lambda n, c: dot(n, sub(c, (x, y, z))) > 0.0))

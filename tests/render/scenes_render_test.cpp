@@ -1,0 +1,103 @@
+// Small renders of the procedural shipped scenes, checking what each is for:
+// tableau and hall are lit only by a bounce (the camera sees nothing the spot
+// lights directly, yet the image is bright, and the VSL render agrees with the
+// path tracer on its brightness); the furnace reads 1 everywhere.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "host/path_tracer.h"
+#include "render/many_light.h"
+#include "render/renderer.h"
+#include "scene/builtin.h"
+#include "support/gpu.h"
+
+using namespace vsl;
+
+namespace {
+
+double mean_rgb(const Image& img) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < img.rgba.size(); ++i)
+    if (i % 4 != 3) s += img.rgba[i];
+  return s / (3.0 * img.width * img.height);
+}
+
+float max_rgb(const Image& img) {
+  float m = 0.0f;
+  for (std::size_t i = 0; i < img.rgba.size(); ++i)
+    if (i % 4 != 3) m = std::max(m, img.rgba[i]);
+  return m;
+}
+
+bool shipped(const char* name) {
+  return std::filesystem::exists(std::filesystem::path(VSL_ASSET_DIR) / (std::string(name) + ".gltf"));
+}
+
+Image path_traced(const Scene& scene, int size, int spp) {
+  const RayScene rays(scene);
+  PathTracerOptions o;
+  o.width = o.height = size;
+  o.spp = spp;
+  o.seed = 5;
+  return path_trace(scene, rays, o).image;
+}
+
+class BounceLitScene : public ::testing::TestWithParam<const char*> {};
+
+}  // namespace
+
+TEST_P(BounceLitScene, CameraSeesOnlyBouncedLight) {
+  if (!shipped(GetParam())) GTEST_SKIP() << GetParam() << ".gltf not shipped";
+  const Scene scene = load_scene(GetParam());
+  auto ctx = test::make_test_context();
+  RenderSettings s;
+  s.width = s.height = 24;
+  s.quiet = true;
+  s.shadow_resolution = 128;
+  s.light_shadow_resolution = 64;
+  s.lights = 3000;
+
+  // Direct light only: the spot's cone lands outside the view, so every pixel is black.
+  const RenderResult direct = render_direct(*ctx, scene, s);
+  EXPECT_EQ(direct.image.count_nonfinite(), 0u);
+  EXPECT_EQ(max_rgb(direct.image), 0.0f);
+
+  const RenderResult vsl = render_many(*ctx, scene, s);
+  EXPECT_EQ(vsl.image.count_nonfinite(), 0u);
+  const double lit = mean_rgb(vsl.image);
+  EXPECT_GT(lit, 0.05) << "the bounce lights the view";
+  EXPECT_LT(lit, 1.0) << "exposure 0 should not blow out";
+
+  const double reference = mean_rgb(path_traced(scene, 16, 256));
+  std::printf("%s: VSL mean %.4f, path tracer %.4f\n", GetParam(), lit, reference);
+  EXPECT_NEAR(lit / reference, 1.0, 0.3);
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, BounceLitScene, ::testing::Values("tableau", "hall"),
+                         [](const auto& info) { return std::string(info.param); });
+
+// pbrt's furnace: albedo 0.5, emission 0.5, so radiance is 1 everywhere.
+TEST(FurnaceScene, ReadsOneEverywhere) {
+  if (!shipped("furnace")) GTEST_SKIP() << "furnace.gltf not shipped";
+  const Scene scene = load_scene("furnace");
+
+  const Image pt = path_traced(scene, 8, 64);
+  EXPECT_NEAR(mean_rgb(pt), 1.0, 0.03);
+
+  auto ctx = test::make_test_context();
+  RenderSettings s;
+  s.width = s.height = 16;
+  s.quiet = true;
+  s.lights = 8000;
+  s.cols = 0;
+  s.light_shadow_resolution = 32;
+  const Image img = render_many(*ctx, scene, s).image;
+  EXPECT_EQ(img.count_nonfinite(), 0u);
+  std::printf("furnace: VSL mean %.4f, path tracer %.4f\n", mean_rgb(img), mean_rgb(pt));
+  EXPECT_NEAR(mean_rgb(img), 1.0, 0.05);
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
