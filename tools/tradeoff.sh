@@ -6,8 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/build.sh
-scenes=${VSL_TRADEOFF_SCENES:-cornell-glossy}
+scenes=${VSL_TRADEOFF_SCENES:-cornell-glossy tableau hall}
 for s in $scenes; do
-  build/vsl-tradeoff "$s" --res 128 --ref-spp 8192 --out build/tradeoff
+  build/vsl-tradeoff "$s" --res 128 --ref-spp 4096 --out build/tradeoff
 done
 /usr/bin/python3 tools/plot_tradeoff.py build/tradeoff/tradeoff-*.csv --out docs/images --table docs/tradeoff.md
