@@ -61,7 +61,6 @@ PathTraceResult run_path_tracer(const Options& o, const Scene& scene, const Meta
     write_exr(o.exr, img, m);
     write_png(o.png, img, o.exposure);
   };
-  std::signal(SIGINT, on_interrupt);
   PathTraceResult r = path_trace(scene, rays, po);
   std::signal(SIGINT, SIG_DFL);
   progress.finish();
@@ -87,6 +86,8 @@ int validation_status(int messages) {
 
 int cmd_render(const Options& o) {
   const auto t0 = Clock::now();
+  // Installed first, so an early Ctrl-C is not lost either.
+  if (o.render.method == Method::Pt) std::signal(SIGINT, on_interrupt);
   // Refuse unwritable outputs before any work is done.
   check_writable(o.exr);
   check_writable(o.png);
