@@ -20,7 +20,7 @@
 #include "render/columns.h"
 #include "render/gbuffer_pass.h"
 #include "render/lights.h"
-#include "render/readback.h"
+#include "render/accumulate.h"
 #include "render/shadow_pass.h"
 #include "shaders/rows_eval.comp.h"
 #include "shaders/rows_setup.comp.h"
@@ -325,54 +325,15 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
         .flush(ctx);
   }
 
-  if (batches.empty()) batches.push_back(LightBatch{});  // emission only
-  Progress progress("render: columns", long(batches.size()), s.quiet);
-  for (std::size_t bi = 0; bi < batches.size(); ++bi) {
-    const LightBatch& batch = batches[bi];
-    ctx.submit_and_wait([&](VkCommandBuffer cb) {
-      timer.reset(cb);
-      if (bi == 0) {
-        transition(cb, accum, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
-                   VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
-        VkClearColorValue zero{};
-        VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vkCmdClearColorImage(cb, accum.handle(), VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
-        barrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
-      }
-      timer.begin(cb, "shadow_maps");
-      shadow.record(cb, batch.first_view, batch.view_count);
-      timer.end(cb);
-      for (int sample = 0; sample < s.spp; ++sample) {
-        timer.begin(cb, "gbuffer");
-        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, pixel_jitter(uint32_t(sample), uint32_t(s.spp), s.seed)));
-        timer.end(cb);
-        shader::ShadePush push{};
-        push.camera = glm::vec4(cam.position, 1.0f / float(s.spp));
-        push.first_light = batch.first_light;
-        push.light_count = batch.light_count;
-        // Emitters seen directly are not indirect light.
-        push.add_emission = bi == 0 && !s.indirect_only ? 1u : 0u;
-        push.width = W;
-        push.height = H;
-        push.shadow_resolution = res;
-        push.normal_offset = s.normal_offset;
-        push.seed = uint32_t(s.seed);
-        push.clamp_max = s.clamp;
-        push.vsl_multiplier = s.vsl_samples;
-        timer.begin(cb, "columns");
-        shade.dispatch(cb, &push, (W + 7) / 8, (H + 7) / 8);
-        timer.end(cb);
-        barrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT);
-      }
-    });
-    for (const auto& [stage, sec] : timer.collect()) st.add_time(stage, sec);
-    progress.update(long(bi + 1));
-  }
-  progress.finish();
-  result.image = read_back(ctx, accum);
+  AccumulateDesc desc;
+  desc.progress_label = "render: columns";
+  desc.shade_stage = "columns";
+  desc.shadow_resolution = res;
+  desc.add_emission = !s.indirect_only;  // emitters seen directly are not indirect light
+  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push) {
+    shade.dispatch(cb, &push, (W + 7) / 8, (H + 7) / 8);
+  };
+  result.image = accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, st, desc);
   return result;
 }
 

@@ -3,31 +3,16 @@
 #include <algorithm>
 
 #include "core/error.h"
-#include "core/progress.h"
-#include "core/sampling.h"
 #include "gpu/timer.h"
 #include "scene/camera.h"
 #include "render/gbuffer_pass.h"
 #include "render/lights.h"
-#include "render/readback.h"
+#include "render/accumulate.h"
 #include "render/shade_pass.h"
 #include "render/shadow_pass.h"
 
 namespace vsl {
 
-namespace {
-
-// Compute writes of one dispatch are visible to the next one, and to copies.
-void compute_barrier(VkCommandBuffer cb) {
-  VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-  b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT;
-  vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &b,
-                       0, nullptr, 0, nullptr);
-}
-
-}  // namespace
 
 RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSettings& s) {
   RenderResult result;
@@ -73,55 +58,10 @@ RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSetting
   ShadePass shade(ctx, scene, gbuffer, shadow, accum, light_buf.handle(), gpu_scene.materials());
   GpuTimer timer(ctx);
 
-  const Camera& cam = scene.cameras.empty() ? default_camera(scene.bounds) : scene.cameras[0];
-  if (batches.empty()) batches.push_back(LightBatch{});  // emission only
-  Progress progress("render: batch", long(batches.size()), s.quiet);
-  for (std::size_t bi = 0; bi < batches.size(); ++bi) {
-    const LightBatch& batch = batches[bi];
-    ctx.submit_and_wait([&](VkCommandBuffer cb) {
-      timer.reset(cb);
-      if (bi == 0) {
-        transition(cb, accum, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                   VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                   VK_ACCESS_TRANSFER_WRITE_BIT);
-        VkClearColorValue zero{};
-        VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vkCmdClearColorImage(cb, accum.handle(), VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
-        VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-        b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-        b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
-        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                             0, 1, &b, 0, nullptr, 0, nullptr);
-      }
-      timer.begin(cb, "shadow_maps");
-      shadow.record(cb, batch.first_view, batch.view_count);
-      timer.end(cb);
-      for (int sample = 0; sample < s.spp; ++sample) {
-        const glm::vec2 jitter = pixel_jitter(uint32_t(sample), uint32_t(s.spp), s.seed);
-        timer.begin(cb, "gbuffer");
-        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, jitter));
-        timer.end(cb);
-        shader::ShadePush push{};
-        push.camera = glm::vec4(cam.position, 1.0f / float(s.spp));
-        push.first_light = batch.first_light;
-        push.light_count = batch.light_count;
-        push.add_emission = bi == 0 ? 1u : 0u;
-        push.width = W;
-        push.height = H;
-        push.shadow_resolution = uint32_t(s.shadow_resolution);
-        push.normal_offset = s.normal_offset;
-        timer.begin(cb, "shading");
-        shade.record(cb, push);
-        timer.end(cb);
-        compute_barrier(cb);
-      }
-    });
-    for (const auto& [stage, t] : timer.collect()) result.stats.add_time(stage, t);
-    progress.update(long(bi + 1));
-  }
-  progress.finish();
-
-  result.image = read_back(ctx, accum);
+  AccumulateDesc desc;
+  desc.shadow_resolution = uint32_t(s.shadow_resolution);
+  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push) { shade.record(cb, push); };
+  result.image = accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, result.stats, desc);
   return result;
 }
 

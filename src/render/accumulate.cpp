@@ -1,0 +1,77 @@
+#include "render/accumulate.h"
+
+#include "core/progress.h"
+#include "core/sampling.h"
+#include "render/readback.h"
+#include "scene/camera.h"
+
+namespace vsl {
+
+namespace {
+
+void barrier(VkCommandBuffer cb, VkPipelineStageFlags src, VkAccessFlags src_access, VkPipelineStageFlags dst,
+             VkAccessFlags dst_access) {
+  VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  b.srcAccessMask = src_access;
+  b.dstAccessMask = dst_access;
+  vkCmdPipelineBarrier(cb, src, dst, 0, 1, &b, 0, nullptr, 0, nullptr);
+}
+
+}  // namespace
+
+Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, GbufferPass& gbuffer, ShadowPass& shadow,
+                 std::vector<LightBatch> batches, const Image2D& accum, GpuTimer& timer, RenderStats& stats,
+                 const AccumulateDesc& desc) {
+  const uint32_t W = uint32_t(s.width), H = uint32_t(s.height);
+  const Camera& cam = scene.cameras.empty() ? default_camera(scene.bounds) : scene.cameras[0];
+  if (batches.empty()) batches.push_back(LightBatch{});  // emission only
+  Progress progress(desc.progress_label, long(batches.size()), s.quiet);
+  for (std::size_t bi = 0; bi < batches.size(); ++bi) {
+    const LightBatch& batch = batches[bi];
+    ctx.submit_and_wait([&](VkCommandBuffer cb) {
+      timer.reset(cb);
+      if (bi == 0) {
+        transition(cb, accum, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
+                   VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+        VkClearColorValue zero{};
+        VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(cb, accum.handle(), VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
+        barrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+      }
+      timer.begin(cb, "shadow_maps");
+      shadow.record(cb, batch.first_view, batch.view_count);
+      timer.end(cb);
+      for (int sample = 0; sample < s.spp; ++sample) {
+        timer.begin(cb, "gbuffer");
+        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, pixel_jitter(uint32_t(sample), uint32_t(s.spp), s.seed)));
+        timer.end(cb);
+        shader::ShadePush push{};
+        push.camera = glm::vec4(cam.position, 1.0f / float(s.spp));
+        push.first_light = batch.first_light;
+        push.light_count = batch.light_count;
+        push.add_emission = bi == 0 && desc.add_emission ? 1u : 0u;
+        push.width = W;
+        push.height = H;
+        push.shadow_resolution = desc.shadow_resolution;
+        push.normal_offset = s.normal_offset;
+        push.seed = uint32_t(s.seed);
+        push.clamp_max = s.clamp;
+        push.vsl_multiplier = s.vsl_samples;
+        timer.begin(cb, desc.shade_stage);
+        desc.shade(cb, push);
+        timer.end(cb);
+        // This sample's writes are seen by the next one, and by the readback.
+        barrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT);
+      }
+    });
+    for (const auto& [stage, t] : timer.collect()) stats.add_time(stage, t);
+    progress.update(long(bi + 1));
+  }
+  progress.finish();
+  return read_back(ctx, accum);
+}
+
+}  // namespace vsl

@@ -1,0 +1,34 @@
+// The frame loop both renderers share: the accumulation image is cleared;
+// then for each light batch its shadow maps are drawn, and for each of the
+// --spp jittered samples the G-buffer is rasterized and a shading dispatch
+// adds the batch's light (weighted 1/spp) into the image.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "core/image.h"
+#include "gpu/timer.h"
+#include "render/gbuffer_pass.h"
+#include "render/lights.h"
+#include "render/settings.h"
+#include "render/shadow_pass.h"
+#include "shared/types.h"
+
+namespace vsl {
+
+struct AccumulateDesc {
+  const char* progress_label = "render: batch";
+  const char* shade_stage = "shading";  // the stats key of the shading time
+  uint32_t shadow_resolution = 0;
+  bool add_emission = true;  // emitters seen by the camera, added once
+  // Records one shading dispatch; `push` is filled in for the batch and sample.
+  std::function<void(VkCommandBuffer, const shader::ShadePush&)> shade;
+};
+
+// Renders into `accum` (RGBA32F storage image) and reads it back.
+Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, GbufferPass& gbuffer, ShadowPass& shadow,
+                 std::vector<LightBatch> batches, const Image2D& accum, GpuTimer& timer, RenderStats& stats,
+                 const AccumulateDesc& desc);
+
+}  // namespace vsl
