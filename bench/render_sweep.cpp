@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/metrics.h"
 #include "gpu/context.h"
 #include "render/many_light.h"
 #include "scene/builtin.h"
@@ -24,16 +25,6 @@
 using namespace vsl;
 
 namespace {
-
-double rel_mse(const Image& a, const Image& r) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
-    if (i % 4 == 3) continue;
-    const double d = double(a.rgba[i]) - r.rgba[i];
-    s += d * d / (double(r.rgba[i]) * r.rgba[i] + 0.01);
-  }
-  return s / (3.0 * a.width * a.height);
-}
 
 // The median over pixels of the relative squared error: robust to the rare
 // heavily weighted representative that dominates a mean.
@@ -121,7 +112,7 @@ int main(int argc, char** argv) {
         r.rows = c.rows;
         r.seed = r.cluster_seed = std::uint64_t(s);
         const RenderResult out = render_many(ctx, scene, r);
-        err += rel_mse(out.image, ref.image) / seeds;
+        err += compare_images(out.image, ref.image, 0.01).relmse / seeds;
         med += median_rel_se(out.image, ref.image) / seeds;
         sec += seconds(out.stats) / seeds;
       }

@@ -8,6 +8,7 @@
 #ifndef VSL_SHARED_BRDF_H
 #define VSL_SHARED_BRDF_H
 
+#include "shared/basis.h"
 #include "shared/lang.h"
 
 VSL_BEGIN
@@ -55,11 +56,9 @@ VSL_INLINE Frame make_frame(vec3 n, vec3 tangent, float bitangent_sign, float ro
   vec3 t = tangent - n * dot(n, tangent);
   float tl = dot(t, t);
   if (tl < 1e-12f) {
-    // Any unit vector orthogonal to n (Duff et al. 2017).
-    float s = n.z >= 0.0f ? 1.0f : -1.0f;
-    float a = -1.0f / (s + n.z);
-    float b = n.x * n.y * a;
-    t = vec3(1.0f + s * n.x * n.x * a, s * b, -s * n.x);
+    // Any unit vector orthogonal to n.
+    vec3 unused;
+    orthonormal_basis(n, t, unused);
   } else {
     t = t * inversesqrt(tl);
   }

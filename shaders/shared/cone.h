@@ -4,6 +4,7 @@
 #ifndef VSL_SHARED_CONE_H
 #define VSL_SHARED_CONE_H
 
+#include "shared/basis.h"
 #include "shared/lang.h"
 
 VSL_BEGIN
@@ -16,15 +17,6 @@ VSL_INLINE float cone_one_minus_cos(float sin2_a) {
 
 VSL_INLINE float cone_solid_angle(float sin2_a) {
   return 2.0f * float(VSL_PI) * cone_one_minus_cos(sin2_a);
-}
-
-// An orthonormal basis (t, b) around unit n (Duff et al. 2017).
-VSL_INLINE void cone_basis(vec3 n, OUT(vec3) t, OUT(vec3) b) {
-  float s = n.z >= 0.0f ? 1.0f : -1.0f;
-  float a = -1.0f / (s + n.z);
-  float k = n.x * n.y * a;
-  t = vec3(1.0f + s * n.x * n.x * a, s * k, -s * n.x);
-  b = vec3(k, s + n.y * n.y * a, -n.y);
 }
 
 // Whether unit w lies in the cone: 1 - cos(theta) <= 1 - cos(a), compared in
@@ -46,7 +38,7 @@ VSL_INLINE vec3 cone_sample(vec3 axis, float sin2_a, vec2 u) {
   float phi = 2.0f * float(VSL_PI) * u.y;
   vec3 t;
   vec3 b;
-  cone_basis(axis, t, b);
+  orthonormal_basis(axis, t, b);
   vec3 w = normalize(t * (sin_t * cos(phi)) + b * (sin_t * sin(phi)) + axis * cos_t);
   // float32 rounding of w (~6e-8 per component) can put a sample at the rim
   // up to ~1e-7 sqrt(1 - cos a) (plus ~4e-7 relative) outside the cone in

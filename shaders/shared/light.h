@@ -124,7 +124,7 @@ VSL_INLINE bool emission_sample(LightEval e, vec3 u, OUT(vec3) w_out) {
   if (e.kind == VL_AREA) {
     vec3 t;
     vec3 b;
-    cone_basis(n, t, b);
+    orthonormal_basis(n, t, b);
     float r = sqrt(u.y);
     float phi = 2.0f * float(VSL_PI) * u.z;
     w_out = normalize(t * (r * cos(phi)) + b * (r * sin(phi)) + n * sqrt(max(0.0f, 1.0f - u.y)));

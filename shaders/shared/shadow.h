@@ -6,6 +6,7 @@
 #ifndef VSL_SHARED_SHADOW_H
 #define VSL_SHARED_SHADOW_H
 
+#include "shared/basis.h"
 #include "shared/lang.h"
 #include "shared/types.h"
 
@@ -32,22 +33,12 @@ VSL_INLINE vec4 cube_face_clip(vec3 rel, int face, float near_z, float far_z) {
   return vec4(u, v, c.x * z + c.y, z);
 }
 
-// Orthonormal basis around a unit direction (Duff et al. 2017), for the
-// directional light's orthographic map.
-VSL_INLINE void basis_from(vec3 n, OUT(vec3) t, OUT(vec3) b) {
-  float s = n.z >= 0.0f ? 1.0f : -1.0f;
-  float a = -1.0f / (s + n.z);
-  float k = n.x * n.y * a;
-  t = vec3(1.0f + s * n.x * n.x * a, s * k, -s * n.x);
-  b = vec3(k, s + n.y * n.y * a, -n.y);
-}
-
 // Orthographic clip coordinates for a directional light: `rel` is the point
 // minus the scene centre, `dir` the travel direction, `extent` the scene radius.
 VSL_INLINE vec4 ortho_clip(vec3 rel, vec3 dir, float extent) {
   vec3 t;
   vec3 b;
-  basis_from(dir, t, b);
+  orthonormal_basis(dir, t, b);
   return vec4(dot(rel, t) / extent, dot(rel, b) / extent,
               (dot(rel, dir) + extent) / (2.0f * extent), 1.0f);
 }
@@ -59,7 +50,7 @@ VSL_INLINE vec3 shadow_local(GpuLight light, vec3 rel) {
   vec3 n = vec3(light.axis);
   vec3 t;
   vec3 b;
-  basis_from(n, t, b);
+  orthonormal_basis(n, t, b);
   return vec3(dot(rel, t), dot(rel, b), dot(rel, n));
 }
 
