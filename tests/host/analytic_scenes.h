@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "scene/scene.h"
+#include "support/scene_builder.h"
 
 namespace vsl::test {
 
@@ -79,26 +80,12 @@ inline Scene lit_plane_scene(float albedo, float intensity, glm::vec3 light) {
   m.roughness = 1.0f;
   m.specular = 0.0f;
   s.materials.push_back(m);
-  const glm::vec3 c[4] = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
-  for (glm::vec3 p : c) {
-    Vertex v;
-    v.position = p;
-    v.normal = glm::vec3(0, 0, 1);
-    s.vertices.push_back(v);
-    s.bounds.extend(p);
-  }
-  s.indices = {0, 1, 2, 0, 2, 3};
-  s.primitives.push_back({0, 6, 0});
+  add_quad(s, {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}}, glm::vec3(0, 0, 1), 0);
   PunctualLight pl;
   pl.position = light;
   pl.intensity = intensity;
   s.lights.push_back(pl);
-  Camera cam;
-  cam.position = glm::vec3(0.3f, -1.0f, 2.5f);
-  cam.forward = glm::normalize(-cam.position);
-  cam.up = glm::normalize(glm::cross(glm::cross(cam.forward, glm::vec3(0, 0, 1)), cam.forward));
-  cam.yfov = 0.8f;
-  s.cameras.push_back(cam);
+  s.cameras.push_back(look_at({0.3f, -1.0f, 2.5f}, glm::vec3(0.0f), {0, 0, 1}, 0.8f));
   return s;
 }
 

@@ -10,24 +10,17 @@
 #include "render/renderer.h"
 #include "shared/brdf.h"
 #include "support/gpu.h"
+#include "support/scene_builder.h"
 
 using namespace vsl;
 
 namespace {
 
+// A square in a plane z = c.z, facing +z.
 void add_quad(Scene& s, glm::vec3 c, float half, int material) {
-  const auto base = uint32_t(s.vertices.size());
   const glm::vec3 corners[4] = {c + glm::vec3(-half, -half, 0), c + glm::vec3(half, -half, 0),
                                 c + glm::vec3(half, half, 0), c + glm::vec3(-half, half, 0)};
-  for (glm::vec3 p : corners) {
-    Vertex v;
-    v.position = p;
-    v.normal = glm::vec3(0, 0, 1);
-    s.vertices.push_back(v);
-    s.bounds.extend(p);
-  }
-  s.primitives.push_back({uint32_t(s.indices.size()), 6, material});
-  for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) s.indices.push_back(base + i);
+  test::add_quad(s, corners, glm::vec3(0, 0, 1), material);
 }
 
 struct PlaneScene {

@@ -14,6 +14,7 @@
 #include "shared/vsl.h"
 #include "shared/vsl_cases.h"
 #include "support/gpu.h"
+#include "support/scene_builder.h"
 
 using namespace vsl;
 
@@ -28,22 +29,9 @@ Scene plane_scene() {
   m.roughness = 0.4f;
   m.double_sided = true;
   s.materials.push_back(m);
-  const glm::vec3 c[4] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-  for (glm::vec3 p : c) {
-    Vertex v;
-    v.position = p;
-    v.normal = glm::vec3(0, 0, 1);
-    s.vertices.push_back(v);
-    s.bounds.extend(p);
-  }
+  test::add_quad(s, {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}, glm::vec3(0, 0, 1), 0);
   s.bounds.extend(glm::vec3(0, 0, 1.2f));
-  s.indices = {0, 1, 2, 0, 2, 3};
-  s.primitives.push_back({0, 6, 0});
-  Camera cam;
-  cam.position = glm::vec3(0.0f, -1.5f, 1.8f);
-  cam.forward = glm::normalize(-cam.position);
-  cam.up = glm::normalize(glm::cross(glm::cross(cam.forward, glm::vec3(0, 0, 1)), cam.forward));
-  cam.yfov = 0.9f;
+  Camera cam = test::look_at({0.0f, -1.5f, 1.8f}, glm::vec3(0.0f), {0, 0, 1}, 0.9f);
   cam.from_file = true;
   s.cameras.push_back(cam);
   return s;
@@ -228,16 +216,7 @@ TEST(ManyLight, ClampedVplLosesGlossyIndirectLight) {
   metal.double_sided = true;
   scene.materials.push_back(metal);
   auto quad = [&](glm::vec3 o, glm::vec3 u, glm::vec3 v, glm::vec3 n) {
-    const auto base = uint32_t(scene.vertices.size());
-    for (glm::vec3 p : {o, o + u, o + u + v, o + v}) {
-      Vertex vx;
-      vx.position = p;
-      vx.normal = n;
-      scene.vertices.push_back(vx);
-      scene.bounds.extend(p);
-    }
-    scene.primitives.push_back({uint32_t(scene.indices.size()), 6, 0});
-    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) scene.indices.push_back(base + i);
+    test::add_quad(scene, {o, o + u, o + u + v, o + v}, n, 0);
   };
   quad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 1});      // floor
   quad({-1, 1, 0}, {2, 0, 0}, {0, 0, 1.5f}, {0, -1, 0});   // back wall, facing -y
