@@ -177,6 +177,9 @@ int cmd_render(const Options& o) {
       j["path_tracer"] = {{"passes", pt.passes},
                           {"paths", pt.paths},
                           {"paths_per_second", pt.seconds > 0.0 ? double(pt.paths) / pt.seconds : 0.0},
+                          {"rays", pt.rays},
+                          {"rays_per_second", pt.seconds > 0.0 ? double(pt.rays) / pt.seconds : 0.0},
+                          {"threads", pt.threads},
                           {"interrupted", g_interrupted.load()}};
     write_text(o.stats, j.dump(2) + "\n");
   }

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "core/random.h"
 #include "core/sampling.h"
@@ -68,7 +69,8 @@ float light_pdf(const Scene& s, const Lights& L, const Hit& hit, const SurfacePo
 // One NEE sample at x: radiance times BRDF times cos over pdf, MIS-weighted
 // for area lights. `bp`, `fr`, `w_o` describe the surface.
 glm::vec3 next_event(const Scene& s, const RayScene& rays, const Lights& L, const glm::vec3& x, const glm::vec3& ng,
-                     const shader::BrdfParams& bp, const shader::Frame& fr, const glm::vec3& w_o, Pcg32& rng) {
+                     const shader::BrdfParams& bp, const shader::Frame& fr, const glm::vec3& w_o, Pcg32& rng,
+                     std::uint64_t& rays_cast) {
   if (!L.table.any()) return glm::vec3(0.0f);
   const float u = rng.uniform();
   const std::size_t k = std::min<std::size_t>(
@@ -129,17 +131,19 @@ glm::vec3 next_event(const Scene& s, const RayScene& rays, const Lights& L, cons
   if (cos_x <= 0.0f || glm::dot(ng, wi) <= 0.0f) return glm::vec3(0.0f);
   const glm::vec3 f = shader::brdf_eval(bp, fr, w_o, wi);
   if (f.x <= 0.0f && f.y <= 0.0f && f.z <= 0.0f) return glm::vec3(0.0f);
+  ++rays_cast;
   if (rays.occluded(offset_ray_origin(x, ng, L.magnitude), wi, dist)) return glm::vec3(0.0f);
   const float w = delta ? 1.0f : power_heuristic(pdf_light, shader::brdf_pdf(bp, fr, w_o, wi));
   return w * radiance * f * cos_x;
 }
 
 glm::vec3 trace_path(const Scene& s, const RayScene& rays, const Lights& L, glm::vec3 o, glm::vec3 d, int max_depth,
-                     bool indirect_only, Pcg32& rng) {
+                     bool indirect_only, Pcg32& rng, std::uint64_t& rays_cast) {
   glm::vec3 radiance(0.0f), beta(1.0f);
   float prev_pdf = 0.0f;  // BRDF pdf of the direction that led here; 0 = camera
   for (int depth = 0; depth <= max_depth; ++depth) {
     Hit hit;
+    ++rays_cast;
     if (!rays.intersect(o, d, 1e30f, hit)) break;
     const SurfacePoint sp = surface_at(s, hit, d);
     // Emission found by the path: whole at the camera, MIS-weighted against
@@ -162,7 +166,7 @@ glm::vec3 trace_path(const Scene& s, const RayScene& rays, const Lights& L, glm:
         shader::make_frame(sp.ns, glm::vec3(sp.tangent), sp.tangent.w < 0.0f ? -1.0f : 1.0f, m.anisotropy_rotation);
     const glm::vec3 w_o = -d;
     const glm::vec3 x = sp.p;
-    if (!indirect_only || depth >= 1) radiance += beta * next_event(s, rays, L, x, sp.ng, bp, fr, w_o, rng);
+    if (!indirect_only || depth >= 1) radiance += beta * next_event(s, rays, L, x, sp.ng, bp, fr, w_o, rng, rays_cast);
 
     glm::vec3 wi;
     const glm::vec3 u(rng.uniform(), rng.uniform(), rng.uniform());
@@ -200,6 +204,7 @@ PathTraceResult path_trace(const Scene& scene, const RayScene& rays, const PathT
   const int W = opt.width, H = opt.height;
   std::vector<glm::dvec3> sum(std::size_t(W) * H, glm::dvec3(0.0));
   PathTraceResult out;
+  out.threads = tbb::this_task_arena::max_concurrency();
   const int total = std::max(1, opt.spp);
   for (int pass = 0; pass < total; ++pass) {
     if (opt.stop && opt.stop->load()) break;
@@ -210,17 +215,21 @@ PathTraceResult path_trace(const Scene& scene, const RayScene& rays, const PathT
     const glm::vec2 j = opt.pixel_positions > 0
                             ? pixel_jitter(uint32_t(pass % opt.pixel_positions), uint32_t(opt.pixel_positions), opt.seed)
                             : pixel_jitter(uint32_t(pass), uint32_t(total), opt.seed);
+    std::atomic<std::uint64_t> pass_rays{0};
     tbb::parallel_for(0, H, [&](int y) {
+      std::uint64_t row_rays = 0;  // one atomic add per row keeps the hot loop free of shared writes
       for (int x = 0; x < W; ++x) {
         const std::uint64_t pixel = std::uint64_t(y) * W + x;
         // Nearby PCG streams are correlated: hash (seed, pass, pixel) instead.
         Pcg32 rng(splitmix64(opt.seed ^ splitmix64((std::uint64_t(pass) << 40) ^ pixel)), 0);
         glm::vec3 o, d;
         camera_ray(cam, W, H, float(x) + j.x, float(y) + j.y, o, d);
-        const glm::vec3 c = trace_path(scene, rays, L, o, d, opt.max_depth, opt.indirect_only, rng);
+        const glm::vec3 c = trace_path(scene, rays, L, o, d, opt.max_depth, opt.indirect_only, rng, row_rays);
         if (std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)) sum[pixel] += glm::dvec3(c);
       }
+      pass_rays.fetch_add(row_rays, std::memory_order_relaxed);
     });
+    out.rays += pass_rays.load();
     out.passes = pass + 1;
     out.paths += std::uint64_t(W) * H;
     if (opt.on_progress) opt.on_progress(out.passes, total);

@@ -39,6 +39,8 @@ struct PathTraceResult {
   int passes = 0;
   double seconds = 0.0;
   std::uint64_t paths = 0;  // camera paths traced
+  std::uint64_t rays = 0;   // Embree queries: path segments plus shadow rays
+  int threads = 1;          // worker threads available to TBB
 };
 
 PathTraceResult path_trace(const Scene& scene, const RayScene& rays, const PathTracerOptions& options);

@@ -226,6 +226,10 @@ TEST_F(Cli, PathTracerPassesTimeLimitCheckpointsAndInterrupt) {
     EXPECT_EQ(j["path_tracer"]["passes"].get<int>(), 6);
     EXPECT_EQ(j["path_tracer"]["paths"].get<long>(), 6 * 24 * 16);
     EXPECT_GT(j["path_tracer"]["paths_per_second"].get<double>(), 0.0);
+    // Every camera path casts its primary ray; the closed box also needs
+    // shadow rays and bounces, so the count must exceed one per path.
+    EXPECT_GT(j["path_tracer"]["rays"].get<long>(), 6 * 24 * 16);
+    EXPECT_GE(j["path_tracer"]["threads"].get<int>(), 1);
     EXPECT_EQ(vsl::read_exr(exr).count_nonfinite(), 0u);
   }
   r = run_vsl("render cornell --method pt --spp 1000000 --time-limit 0.5 --res 24x16 --quiet -o " + exr +
