@@ -94,6 +94,7 @@ int cmd_render(const Options& o) {
   if (!o.stats.empty()) check_writable(o.stats);
 
   Scene scene = load_scene(o.scene);
+  apply_camera_flags(o, scene);
   const double t_load = seconds_since(t0);
 
   const bool cpu = o.render.method == Method::Pt;

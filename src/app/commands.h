@@ -3,14 +3,19 @@
 #pragma once
 
 #include "app/options.h"
+#include "scene/scene.h"
 
 namespace vsl {
 
 int cmd_render(const Options& o);
+int cmd_view(const Options& o);
 int cmd_devices(const Options& o);
 int cmd_lights(const Options& o);
 // Metrics of IMAGE against REFERENCE; 4 if a --fail-above limit is exceeded.
 int cmd_compare(const Options& o);
+
+// --look-at / --fov replace the scene's first camera.
+void apply_camera_flags(const Options& o, Scene& scene);
 
 // 0 when the validation layer was quiet, else prints the count and returns 3.
 int validation_status(int messages);

@@ -76,6 +76,19 @@ std::string stem(const std::string& scene) {
   return p.stem().string().empty() ? "vsl" : p.stem().string();
 }
 
+std::array<float, 9> parse_look_at(const std::string& v) {
+  std::array<float, 9> out{0, 0, 0, 0, 0, 0, 0, 1, 0};
+  std::size_t n = 0, start = 0;
+  while (start <= v.size()) {
+    const std::size_t comma = std::min(v.find(',', start), v.size());
+    if (n == 9) fail("--look-at: expected 6 or 9 comma-separated numbers, got '", v, "'");
+    out[n++] = parse_float("--look-at", v.substr(start, comma - start), -1e30, 1e30);
+    start = comma + 1;
+  }
+  if (n != 6 && n != 9) fail("--look-at: expected 6 or 9 comma-separated numbers (eye, target[, up]), got '", v, "'");
+  return out;
+}
+
 }  // namespace
 
 std::string usage(const std::string& command) {
@@ -106,11 +119,30 @@ std::string usage(const std::string& command) {
         "  --area-samples M     direct: point samples over the area lights (default 64)\n"
         "  --shadow-res P       shadow-map resolution (default 512 direct, 256 virtual lights)\n"
         "  --exposure EV        PNG exposure in stops (default 0)\n"
+        "  --look-at E,T[,U]    camera at E looking at T (x,y,z each), up U (default +Y)\n"
+        "  --fov DEG            vertical field of view (default: the scene camera's)\n"
         "  --stats FILE         write stage times and counts as JSON\n"
         "  --device NAME|INDEX  Vulkan device (see 'vsl devices'; default: the best GPU)\n"
         "  --validate           enable the Khronos validation layer; fail on any message\n"
         "  --quiet              no progress on stderr\n"
         "  -h, --help           this help\n";
+  if (command == "view")
+    return
+        "usage: vsl view [SCENE] [render options] [view options]\n"
+        "  Opens a window on SCENE and refines it while the camera rests: every\n"
+        "  frame adds one independent render (a new light set and clustering) to\n"
+        "  the mean; a moving camera shows a cheap preview instead. Takes every\n"
+        "  render option; --res is the window size (default 1280x720), and\n"
+        "  --rows/--cols default to 100/32 per frame.\n"
+        "\n"
+        "  mouse: left drag orbits, right or middle drag pans, wheel zooms\n"
+        "  keys:  W A S D Q E fly, R resets the camera, C prints it as render flags,\n"
+        "         F12 saves a screenshot, F5 reloads the scene, Esc closes\n"
+        "\n"
+        "  --frames N           run N frames, then exit (default: until closed)\n"
+        "  --screenshot FILE    write the accumulated image on exit (.exr, plus .png)\n"
+        "  --camera-path FILE   play one action per frame: orbit DX DY (degrees),\n"
+        "                       pan DX DY, zoom STEPS, fly X Y Z, reset, resize W H, rest\n";
   if (command == "lights")
     return
         "usage: vsl lights [SCENE] [options]\n"
@@ -149,6 +181,7 @@ std::string usage(const std::string& command) {
       "\n"
       "commands:\n"
       "  render    render a scene headless to EXR and PNG\n"
+      "  view      open an interactive viewer window\n"
       "  lights    trace virtual lights and summarise them\n"
       "  compare   error metrics of an EXR against a reference EXR\n"
       "  devices   list Vulkan devices\n"
@@ -167,7 +200,7 @@ Options parse_options(int argc, const char* const* argv) {
     if (argc > 2) o.scene = argv[2];
     return o;
   }
-  if (o.command != "render" && o.command != "lights" && o.command != "compare" &&
+  if (o.command != "render" && o.command != "view" && o.command != "lights" && o.command != "compare" &&
       o.command != "devices" && o.command != "version")
     fail("unknown command '", o.command, "' (try 'vsl help')");
 
@@ -179,6 +212,7 @@ Options parse_options(int argc, const char* const* argv) {
       if (i + 1 >= argc) fail(a, ": missing value");
       return argv[++i];
     };
+    if (!a.empty() && a[0] == '-') o.given.insert(a);
     if (a == "-h" || a == "--help") o.help = true;
     else if (a == "-o" || a == "--output") o.exr = value();
     else if (a == "--png") o.png = value();
@@ -208,10 +242,18 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--threshold") o.threshold = parse_double(a, value(), 0.0, std::numeric_limits<double>::max());
     else if (a == "--fail-above") o.fail_above.push_back(parse_fail_above(value()));
     else if (a == "--quiet" || a == "-q") r.quiet = true;
+    else if (a == "--look-at") o.look_at = parse_look_at(value());
+    else if (a == "--fov") o.fov_degrees = parse_float(a, value(), 1e-3, 179.0);
+    else if (a == "--frames" && o.command == "view") o.frames = int(parse_int(a, value(), 1, 1 << 30));
+    else if (a == "--screenshot" && o.command == "view") o.screenshot = value();
+    else if (a == "--camera-path" && o.command == "view") o.camera_path = value();
     else if (!a.empty() && a[0] == '-') fail("unknown option '", a, "' (try 'vsl help ", o.command, "')");
     else if (o.command == "compare" && o.image.empty()) o.image = a;
     else if (o.command == "compare" && o.reference.empty()) o.reference = a;
-    else if ((o.command == "render" || o.command == "lights") && !have_scene) { o.scene = a; have_scene = true; }
+    else if ((o.command == "render" || o.command == "view" || o.command == "lights") && !have_scene) {
+      o.scene = a;
+      have_scene = true;
+    }
     else fail("unexpected argument '", a, "'");
   }
   r.lights = o.lights;
@@ -221,6 +263,15 @@ Options parse_options(int argc, const char* const* argv) {
   if (o.command == "compare" && !o.help) {
     if (o.reference.empty()) fail("compare: expected IMAGE and REFERENCE (try 'vsl help compare')");
     if (!o.json.empty() && o.json == o.error_image) fail("--json and --error-image name the same file '", o.json, "'");
+  }
+  if (o.command == "view" && !o.help) {
+    if (!o.given.count("--res")) r.width = 1280, r.height = 720;
+    if (!o.given.count("--rows")) r.rows = 100;
+    if (!o.given.count("--cols")) r.cols = 32;
+    if (!o.screenshot.empty()) {
+      const std::string ext = std::filesystem::path(o.screenshot).extension().string();
+      if (ext != ".exr" && ext != ".png") fail("--screenshot: expected a .exr or .png file name, got '", o.screenshot, "'");
+    }
   }
   if (o.command == "render" && !o.help) {
     if (o.exr.empty()) o.exr = stem(o.scene) + ".exr";

@@ -2,7 +2,10 @@
 // same flags mean the same thing in render, view and bench.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,7 +16,7 @@
 namespace vsl {
 
 struct Options {
-  std::string command;  // "render", "lights", "compare", "devices", "help", "version"
+  std::string command;  // "render", "view", "lights", "compare", "devices", "help", "version"
   std::string scene = "cornell-glossy";
   std::string exr;      // -o; default "<scene stem>.exr"
   std::string png;      // --png; default: the EXR path with .png
@@ -23,6 +26,15 @@ struct Options {
   bool validate = false;
   bool help = false;
   RenderSettings render;
+  // --look-at EX,EY,EZ,TX,TY,TZ[,UX,UY,UZ] and --fov DEG (vertical) replace
+  // the scene's camera (render and view alike).
+  std::optional<std::array<float, 9>> look_at;
+  float fov_degrees = 0.0f;  // 0 = the scene camera's
+  // vsl view.
+  int frames = 0;                 // --frames N: run N frames, then exit (0 = until closed)
+  std::string screenshot;         // --screenshot FILE.exr|.png: written on exit (and by F12)
+  std::string camera_path;        // --camera-path FILE: one scripted action per frame
+  std::set<std::string> given;    // every flag on the command line, for per-command defaults
   // Virtual lights (vsl lights; later render --method vsl).
   std::uint64_t lights = 10000;  // --lights: target count of virtual lights
   int radius_k = 10;             // --radius-k

@@ -138,6 +138,8 @@ Context::Context(const ContextOptions& opts) {
       VK_CHECK(create(instance_, &mi, nullptr, &messenger_));
     }
 
+    if (opts.make_surface) surface_ = opts.make_surface(instance_);
+
     // Choose the device: explicit index or name, else the best ranked.
     uint32_t n = 0;
     VK_CHECK(vkEnumeratePhysicalDevices(instance_, &n, nullptr));
@@ -153,7 +155,16 @@ Context::Context(const ContextOptions& opts) {
     auto usable = [&](VkPhysicalDevice d) {
       VkPhysicalDeviceProperties p;
       vkGetPhysicalDeviceProperties(d, &p);
-      return p.apiVersion >= VK_API_VERSION_1_2;
+      if (p.apiVersion < VK_API_VERSION_1_2) return false;
+      uint32_t en = 0;
+      vkEnumerateDeviceExtensionProperties(d, nullptr, &en, nullptr);
+      std::vector<VkExtensionProperties> have(en);
+      vkEnumerateDeviceExtensionProperties(d, nullptr, &en, have.data());
+      for (const char* want : opts.device_extensions)
+        if (std::none_of(have.begin(), have.end(),
+                         [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, want) == 0; }))
+          return false;
+      return true;
     };
     int chosen = -1;
     if (!opts.device.empty()) {
@@ -173,7 +184,8 @@ Context::Context(const ContextOptions& opts) {
           fail("--device ", opts.device, ": no such device (present: ", all, ")");
         }
       }
-      if (!usable(devs[chosen])) fail("--device ", opts.device, ": ", names[chosen], " lacks Vulkan 1.2");
+      if (!usable(devs[chosen]))
+        fail("--device ", opts.device, ": ", names[chosen], " lacks Vulkan 1.2 or a needed extension");
     } else {
       int best_rank = 99;
       for (size_t i = 0; i < devs.size(); ++i) {
@@ -182,7 +194,7 @@ Context::Context(const ContextOptions& opts) {
         vkGetPhysicalDeviceProperties(devs[i], &p);
         if (type_rank(p.deviceType) < best_rank) { best_rank = type_rank(p.deviceType); chosen = int(i); }
       }
-      if (chosen < 0) fail("no Vulkan 1.2 device found");
+      if (chosen < 0) fail("no Vulkan 1.2 device found", opts.device_extensions.empty() ? "" : " with the needed extensions");
     }
     physical_ = devs[chosen];
     vkGetPhysicalDeviceProperties(physical_, &props_);
@@ -197,9 +209,12 @@ Context::Context(const ContextOptions& opts) {
     bool found = false;
     for (uint32_t i = 0; i < qn; ++i) {
       const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
-      if ((qf[i].queueFlags & need) == need) { queue_family_ = i; found = true; break; }
+      if ((qf[i].queueFlags & need) != need) continue;
+      VkBool32 present = VK_TRUE;
+      if (surface_) VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(physical_, i, surface_, &present));
+      if (present) { queue_family_ = i; found = true; break; }
     }
-    if (!found) fail(device_name_, ": no graphics+compute queue");
+    if (!found) fail(device_name_, surface_ ? ": no graphics+compute queue that presents to the window" : ": no graphics+compute queue");
 
     // Features: layered rendering from the vertex shader (shadow-map batches).
     VkPhysicalDeviceVulkan12Features have12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
@@ -225,6 +240,8 @@ Context::Context(const ContextOptions& opts) {
     dci.pNext = &want;
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;
+    dci.enabledExtensionCount = uint32_t(opts.device_extensions.size());
+    dci.ppEnabledExtensionNames = opts.device_extensions.data();
     VK_CHECK(vkCreateDevice(physical_, &dci, nullptr, &device_));
     vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 
@@ -249,6 +266,10 @@ void Context::release() {
     if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);
     vkDestroyDevice(device_, nullptr);
     device_ = VK_NULL_HANDLE;
+  }
+  if (surface_) {
+    vkDestroySurfaceKHR(instance_, surface_, nullptr);
+    surface_ = VK_NULL_HANDLE;
   }
   if (messenger_) {
     auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(

@@ -18,6 +18,10 @@ struct ContextOptions {
   bool validation = false;   // VK_LAYER_KHRONOS_validation + message counting
   bool sync_validation = false;
   std::vector<const char*> instance_extensions;  // e.g. from GLFW
+  std::vector<const char*> device_extensions;    // e.g. VK_KHR_swapchain
+  // A window's surface, made once the instance exists: the chosen device's
+  // queue must then also present to it. The context destroys it.
+  std::function<VkSurfaceKHR(VkInstance)> make_surface;
   bool quiet = false;
 };
 
@@ -46,6 +50,7 @@ class Context {
   const VkPhysicalDeviceProperties& properties() const { return props_; }
   const std::string& device_name() const { return device_name_; }
   bool validation() const { return validation_; }
+  VkSurfaceKHR surface() const { return surface_; }  // VK_NULL_HANDLE when headless
 
   // Warnings and errors reported by the validation layer so far.
   int validation_messages() const { return messages_.load(); }
@@ -65,6 +70,7 @@ class Context {
 
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;

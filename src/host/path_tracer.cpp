@@ -200,7 +200,7 @@ PathTraceResult path_trace(const Scene& scene, const RayScene& rays, const PathT
       L.source_of_triangle[L.table.triangles[std::size_t(L.table.sources[k].index)].triangle] = k;
   L.magnitude = std::max({std::abs(scene.bounds.lo.x), std::abs(scene.bounds.lo.y), std::abs(scene.bounds.lo.z),
                           std::abs(scene.bounds.hi.x), std::abs(scene.bounds.hi.y), std::abs(scene.bounds.hi.z), 1e-6f});
-  const Camera cam = scene.cameras.empty() ? default_camera(scene.bounds) : scene.cameras[0];
+  const Camera cam = active_camera(scene);
   const int W = opt.width, H = opt.height;
   std::vector<glm::dvec3> sum(std::size_t(W) * H, glm::dvec3(0.0));
   PathTraceResult out;

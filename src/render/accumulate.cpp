@@ -23,7 +23,7 @@ Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, Gbuf
                  std::vector<LightBatch> batches, const Image2D& accum, GpuTimer& timer, RenderStats& stats,
                  const AccumulateDesc& desc) {
   const uint32_t W = uint32_t(s.width), H = uint32_t(s.height);
-  const Camera& cam = scene.cameras.empty() ? default_camera(scene.bounds) : scene.cameras[0];
+  const Camera cam = active_camera(scene);
   if (batches.empty()) batches.push_back(LightBatch{});  // emission only
   Progress progress(desc.progress_label, long(batches.size()), s.quiet);
   for (std::size_t bi = 0; bi < batches.size(); ++bi) {

@@ -151,7 +151,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     fail("--lights ", s.lights, ": ", N, " virtual lights exceed this device's storage-buffer limit of ",
          limits.maxStorageBufferRange / sizeof(shader::VslLight), " lights");
 
-  const Camera& cam = scene.cameras.empty() ? default_camera(scene.bounds) : scene.cameras[0];
+  const Camera cam = active_camera(scene);
   SceneGpu gpu_scene(ctx, scene);
   GbufferPass gbuffer(ctx, gpu_scene, W, H);
   GpuTimer timer(ctx);

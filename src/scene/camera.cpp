@@ -1,6 +1,9 @@
 #include "scene/camera.h"
 
 #include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
 
 namespace vsl {
 
@@ -48,6 +51,41 @@ void camera_ray(const Camera& cam, int width, int height, float px, float py, gl
   const float sy = (1.0f - 2.0f * py / float(height)) * t;
   origin = cam.position;
   direction = glm::normalize(f + sx * r + sy * u);
+}
+
+}  // namespace vsl
+
+namespace vsl {
+
+Camera look_at_camera(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& up, float yfov) {
+  const auto finite = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  if (!finite(eye) || !finite(target) || !finite(up) || !std::isfinite(yfov))
+    fail("camera: non-finite position, target, up or field of view");
+  if (!(yfov > 0.0f && yfov < 3.14159f)) fail("camera: field of view must lie in (0, 180) degrees");
+  const glm::vec3 d = target - eye;
+  const float len = glm::length(d);
+  if (!(len > 1e-20f)) fail("camera: the eye and the target are the same point");
+  Camera c;
+  c.name = "look-at";
+  c.position = eye;
+  c.forward = d / len;
+  const glm::vec3 u = up - glm::dot(up, c.forward) * c.forward;
+  if (!(glm::length(u) > 1e-6f * glm::length(up))) fail("camera: up is parallel to the view direction");
+  c.up = glm::normalize(u);
+  c.yfov = yfov;
+  return c;
+}
+
+std::string camera_render_flags(const Camera& c) {
+  const glm::vec3 t = c.position + c.forward;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "--look-at %.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g --fov %.9g", c.position.x,
+                c.position.y, c.position.z, t.x, t.y, t.z, c.up.x, c.up.y, c.up.z, double(c.yfov) * 180.0 / M_PI);
+  return buf;
+}
+
+Camera active_camera(const Scene& scene) {
+  return scene.cameras.empty() ? default_camera(scene.bounds) : scene.cameras[0];
 }
 
 }  // namespace vsl

@@ -1,0 +1,23 @@
+#include <cmath>
+
+#include "app/commands.h"
+#include "scene/camera.h"
+
+namespace vsl {
+
+void apply_camera_flags(const Options& o, Scene& scene) {
+  if (!o.look_at && o.fov_degrees <= 0.0f) return;
+  Camera cam = active_camera(scene);
+  if (o.look_at) {
+    const auto& v = *o.look_at;
+    const Camera old = cam;
+    cam = look_at_camera({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]}, cam.yfov);
+    cam.znear = old.znear, cam.zfar = old.zfar;
+  }
+  if (o.fov_degrees > 0.0f) cam.yfov = float(double(o.fov_degrees) * M_PI / 180.0);
+  cam.from_file = false;
+  if (scene.cameras.empty()) scene.cameras.push_back(cam);
+  else scene.cameras[0] = cam;
+}
+
+}  // namespace vsl

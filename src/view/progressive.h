@@ -1,0 +1,27 @@
+// The viewer's running mean over independent renders (new light sets and
+// clusterings), and how far it has converged: the standard error of each
+// pixel's mean luminance, relative to that mean, averaged over the image.
+#pragma once
+
+#include <vector>
+
+#include "core/image.h"
+
+namespace vsl {
+
+class Progressive {
+ public:
+  void reset(int width, int height);
+  void add(const Image& img);  // must match the size of the last reset
+  int count() const { return n_; }
+  Image mean() const;
+  // Relative standard error of the mean; needs two or more images (else -1).
+  double relative_error() const;
+
+ private:
+  int w_ = 0, h_ = 0, n_ = 0;
+  std::vector<double> sum_;     // RGB per pixel
+  std::vector<double> lum_sq_;  // luminance squared, per pixel
+};
+
+}  // namespace vsl
