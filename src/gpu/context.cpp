@@ -259,9 +259,18 @@ Context::Context(const ContextOptions& opts) {
 
 Context::~Context() { release(); }
 
+std::shared_ptr<void> Context::cached(const std::string& key, const std::function<std::shared_ptr<void>()>& make) {
+  auto it = cache_.find(key);
+  if (it != cache_.end()) return it->second;
+  std::shared_ptr<void> v = make();
+  cache_.emplace(key, v);
+  return v;
+}
+
 void Context::release() {
   if (device_) {
     vkDeviceWaitIdle(device_);
+    cache_.clear();
     if (fence_) vkDestroyFence(device_, fence_, nullptr);
     if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);
     vkDestroyDevice(device_, nullptr);

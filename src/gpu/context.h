@@ -6,6 +6,8 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -62,6 +64,11 @@ class Context {
 
   static std::vector<DeviceInfo> list_devices();
 
+  // Objects kept for the context's lifetime and shared by key: compiled
+  // compute pipelines, which lavapipe takes most of a small render to build
+  // (the viewer renders many frames on one context).
+  std::shared_ptr<void> cached(const std::string& key, const std::function<std::shared_ptr<void>()>& make);
+
  private:
   void release();
   static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(
@@ -82,6 +89,7 @@ class Context {
   std::string device_name_;
   bool validation_ = false;
   std::atomic<int> messages_{0};
+  std::map<std::string, std::shared_ptr<void>> cache_;
 };
 
 }  // namespace vsl

@@ -1,6 +1,9 @@
 #include "gpu/kernel.h"
 
+#include <cstdint>
 #include <map>
+#include <sstream>
+#include <string>
 
 #include "gpu/context.h"
 
@@ -11,24 +14,36 @@ Kernel::Kernel(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::
     : push_bytes_(push_bytes) {
   std::vector<VkDescriptorSetLayoutBinding> b;
   std::map<VkDescriptorType, uint32_t> counts;
+  // The key: the embedded SPIR-V (its address identifies it), the constants,
+  // the bindings and the push size.
+  std::ostringstream key;
+  key << "kernel " << reinterpret_cast<std::uintptr_t>(spv) << " " << bytes << " push " << push_bytes << " spec";
+  if (spec)
+    for (uint32_t v : spec->values) key << " " << v;
+  key << " bindings";
   for (const Binding& x : bindings) {
     b.push_back({x.binding, x.type, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     counts[x.type]++;
+    key << " " << x.binding << ":" << int(x.type);
   }
-  set_layout_ = make_set_layout(ctx, b);
+  compiled_ = std::static_pointer_cast<Compiled>(ctx.cached(key.str(), [&]() -> std::shared_ptr<void> {
+    auto c = std::make_shared<Compiled>();
+    c->set_layout = make_set_layout(ctx, b);
+    c->layout = make_pipeline_layout(ctx, {c->set_layout}, push_bytes, VK_SHADER_STAGE_COMPUTE_BIT);
+    ShaderModule mod = make_shader(ctx, spv, bytes);
+    c->pipeline = make_compute_pipeline(ctx, mod, c->layout, spec);
+    return c;
+  }));
   std::vector<VkDescriptorPoolSize> sizes;
   for (const auto& [type, n] : counts) sizes.push_back({type, n});
   pool_ = make_descriptor_pool(ctx, sizes, 1);
-  set_ = allocate_set(ctx, pool_, set_layout_);
-  layout_ = make_pipeline_layout(ctx, {set_layout_}, push_bytes, VK_SHADER_STAGE_COMPUTE_BIT);
-  ShaderModule mod = make_shader(ctx, spv, bytes);
-  pipeline_ = make_compute_pipeline(ctx, mod, layout_, spec);
+  set_ = allocate_set(ctx, pool_, compiled_->set_layout);
 }
 
 void Kernel::dispatch(VkCommandBuffer cb, const void* push, uint32_t gx, uint32_t gy, uint32_t gz) const {
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
-  if (push_bytes_) vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes_, push);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->layout, 0, 1, &set_, 0, nullptr);
+  if (push_bytes_) vkCmdPushConstants(cb, compiled_->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes_, push);
   vkCmdDispatch(cb, gx, gy, gz);
 }
 

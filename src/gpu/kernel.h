@@ -2,6 +2,7 @@
 // constants: what every compute pass here needs.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "gpu/handle.h"
@@ -25,12 +26,15 @@ class Kernel {
   void dispatch(VkCommandBuffer cb, const void* push, uint32_t gx, uint32_t gy = 1, uint32_t gz = 1) const;
 
  private:
+  struct Compiled {  // shared through Context::cached by shader, constants and bindings
+    DescriptorSetLayout set_layout;
+    PipelineLayout layout;
+    PipelineHandle pipeline;
+  };
   uint32_t push_bytes_;
-  DescriptorSetLayout set_layout_;
+  std::shared_ptr<Compiled> compiled_;
   DescriptorPool pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
-  PipelineLayout layout_;
-  PipelineHandle pipeline_;
 };
 
 }  // namespace vsl
