@@ -4,11 +4,12 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake git python3 python3-matplotlib
+  build-essential cmake pkg-config git python3 python3-matplotlib
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools spirv-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libopenexr-dev
   libembree-dev libnanoflann-dev libtbb-dev
+  libglfw3-dev libimgui-dev xvfb xauth
   libgtest-dev
 )
 

@@ -70,12 +70,6 @@ PathTraceResult run_path_tracer(const Options& o, const Scene& scene, const Meta
   return r;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  AtomicFile f(path);
-  f.write(text.data(), text.size());
-  f.commit();
-}
-
 }  // namespace
 
 int validation_status(int messages) {
@@ -182,7 +176,7 @@ int cmd_render(const Options& o) {
                           {"rays_per_second", pt.seconds > 0.0 ? double(pt.rays) / pt.seconds : 0.0},
                           {"threads", pt.threads},
                           {"interrupted", g_interrupted.load()}};
-    write_text(o.stats, j.dump(2) + "\n");
+    write_text_file(o.stats, j.dump(2) + "\n");
   }
   if (!o.render.quiet)
     std::fprintf(stderr, "vsl: wrote %s and %s (%dx%d, %.2f s)\n", o.exr.c_str(), o.png.c_str(),

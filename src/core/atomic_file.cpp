@@ -118,4 +118,10 @@ void check_writable(const std::string& path) {
   ::unlink(probe.c_str());
 }
 
+void write_text_file(const std::string& path, const std::string& text) {
+  AtomicFile f(path);
+  f.write(text.data(), text.size());
+  f.commit();
+}
+
 }  // namespace vsl

@@ -46,4 +46,7 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Writes `text` to `path` through an AtomicFile (throws vsl::Error).
+void write_text_file(const std::string& path, const std::string& text);
+
 }  // namespace vsl

@@ -1,6 +1,6 @@
 // The viewer's camera: orbit about a target, pan, zoom, and WASD fly, kept
-// as (target, distance, yaw, pitch) in a frame built on the scene camera's
-// up vector, so that the scene camera is the home position exactly.
+// as (target, distance, yaw, pitch) about the world's +Y. The home view is
+// the scene camera exactly; the first move drops any roll it had.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -32,6 +32,7 @@ class CameraControl {
   glm::vec3 up_{0, 1, 0}, x_{1, 0, 0}, z_{0, 0, 1};  // orbit frame
   glm::vec3 target_{0.0f};
   float distance_ = 1.0f, yaw_ = 0.0f, pitch_ = 0.0f;
+  bool at_home_ = true;
 };
 
 }  // namespace vsl

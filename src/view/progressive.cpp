@@ -1,5 +1,6 @@
 #include "view/progressive.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -39,15 +40,19 @@ Image Progressive::mean() const {
 }
 
 double Progressive::relative_error() const {
-  if (n_ < 2) return -1.0;
-  // The floor keeps black pixels from dominating: 1e-3 is far below any lit pixel here.
-  double total = 0.0;
+  if (n_ < 4) return -1.0;  // fewer samples say little about heavy-tailed noise
+  // The median over pixels: a typical pixel's error, not the rare column
+  // spike's (whose variance estimate jumps as it arrives). The floor keeps
+  // black pixels from counting as unconverged.
+  std::vector<double> e(lum_sq_.size());
   for (std::size_t i = 0; i < lum_sq_.size(); ++i) {
     const double m = luminance(sum_[3 * i], sum_[3 * i + 1], sum_[3 * i + 2]) / n_;
     const double var = std::max(0.0, (lum_sq_[i] / n_ - m * m) * n_ / (n_ - 1));
-    total += std::sqrt(var / n_) / (std::abs(m) + 1e-3);
+    e[i] = std::sqrt(var / n_) / (std::abs(m) + 1e-3);
   }
-  return lum_sq_.empty() ? 0.0 : total / double(lum_sq_.size());
+  if (e.empty()) return 0.0;
+  std::nth_element(e.begin(), e.begin() + std::ptrdiff_t(e.size() / 2), e.end());
+  return e[e.size() / 2];
 }
 
 }  // namespace vsl

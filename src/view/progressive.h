@@ -1,6 +1,6 @@
 // The viewer's running mean over independent renders (new light sets and
 // clusterings), and how far it has converged: the standard error of each
-// pixel's mean luminance, relative to that mean, averaged over the image.
+// pixel's mean luminance relative to that mean, the median over the image.
 #pragma once
 
 #include <vector>
@@ -14,8 +14,9 @@ class Progressive {
   void reset(int width, int height);
   void add(const Image& img);  // must match the size of the last reset
   int count() const { return n_; }
+  bool matches(int width, int height) const { return width == w_ && height == h_; }
   Image mean() const;
-  // Relative standard error of the mean; needs two or more images (else -1).
+  // Relative standard error of the mean; needs four or more images (else -1).
   double relative_error() const;
 
  private:

@@ -116,7 +116,7 @@ RenderSettings preview_settings(const RenderSettings& full) {
   p.height = std::max(1, full.height / 4);
   p.lights = std::min<std::uint64_t>(full.lights, 1000);
   p.rows = std::min(full.rows, 16);
-  p.cols = full.cols == 0 ? 16 : std::min(full.cols, 16);
+  p.cols = full.cols == 0 ? 8 : std::min(full.cols, 8);
   p.light_shadow_resolution = std::min(full.light_shadow_resolution, 128);
   p.area_samples = std::min(full.area_samples, 8);
   p.shadow_resolution = std::min(full.shadow_resolution, 256);
@@ -161,7 +161,7 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
     glfwGetCursorPos(window.handle(), &last_x, &last_y);
     bool restart = true, screenshot_now = false;
     int screenshots = 0;
-    double dt = 0.0;
+    double dt = 0.0, accumulation_seconds = 0.0;
 
     while (!window.should_close() && (cfg.frames == 0 || result.frames < cfg.frames)) {
       const auto t_frame = Clock::now();
@@ -248,7 +248,11 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
       RenderSettings full = settings;
       full.width = int(presenter.extent().width);
       full.height = int(presenter.extent().height);
-      if (moved || restart) progressive.reset(full.width, full.height);
+      if (moved || restart || !progressive.matches(full.width, full.height)) {
+        progressive.reset(full.width, full.height);
+        result.convergence.clear();
+        accumulation_seconds = 0.0;
+      }
       const auto t_render = Clock::now();
       if (moved) {
         shown = renderer.render(preview_settings(full), stats);
@@ -260,6 +264,8 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
         full.cluster_seed = full.seed;
         progressive.add(renderer.render(full, stats));
         batch_times.push_back(seconds_since(t_render));
+        accumulation_seconds += batch_times.back();
+        result.convergence.push_back({progressive.count(), accumulation_seconds, progressive.relative_error()});
         shown = progressive.mean();
         info.preview = false;
       }
@@ -278,6 +284,7 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
                              [&](VkCommandBuffer cb) { gui.record(cb); })) {
         window.framebuffer_size(fb_w, fb_h);
         if (fb_w > 0 && fb_h > 0) presenter.recreate(fb_w, fb_h), gui.set_min_image_count(presenter.min_image_count());
+        restart = true;
       }
       ++result.frames;
       dt = seconds_since(t_frame);

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "render/settings.h"
 #include "scene/scene.h"
@@ -31,10 +32,16 @@ struct ViewerResult {
   double median_batch_seconds = 0.0;
   double relative_error = -1.0;
   int validation_messages = 0;
+  struct Point {
+    int batches;
+    double seconds;         // since the accumulation last restarted
+    double relative_error;  // estimated, of the mean
+  };
+  std::vector<Point> convergence;  // of the last accumulation, one point per batch
 };
 
 // The settings a moving camera renders with: a quarter of the resolution,
-// at most 1000 lights and 16 rows and columns (docs/viewer.md).
+// at most 1000 lights, 16 rows and 8 columns (docs/viewer.md).
 RenderSettings preview_settings(const RenderSettings& full);
 
 ViewerResult run_viewer(const ViewerConfig& config);

@@ -13,8 +13,19 @@ struct RunResult {
   std::string output;
 };
 
+inline RunResult run_command(const std::string& cmd);
+
 inline RunResult run_vsl(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + (env.empty() ? "" : " ") + "'" VSL_BINARY "' " + args + " 2>&1";
+  return run_command(env + (env.empty() ? "" : " ") + "'" VSL_BINARY "' " + args + " 2>&1");
+}
+
+// `vsl view ...` on a virtual X display (xvfb-run picks a free one).
+inline RunResult run_view(const std::string& args, const std::string& env = "") {
+  return run_command(env + (env.empty() ? "" : " ") + "xvfb-run -a -s '-screen 0 1024x768x24' '" VSL_BINARY "' view " +
+                     args + " 2>&1");
+}
+
+inline RunResult run_command(const std::string& cmd) {
   RunResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
