@@ -24,6 +24,7 @@ int cmd_view(const Options& o) {
   c.frames = o.frames;
   c.screenshot = o.screenshot;
   c.camera_path = o.camera_path;
+  c.window_shot = o.window_shot;
   c.device = o.device;
   ContextOptions env;
   apply_validation_env(env);

@@ -142,7 +142,9 @@ std::string usage(const std::string& command) {
         "  --frames N           run N frames, then exit (default: until closed)\n"
         "  --screenshot FILE    write the accumulated image on exit (.exr, plus .png)\n"
         "  --camera-path FILE   play one action per frame: orbit DX DY (degrees),\n"
-        "                       pan DX DY, zoom STEPS, fly X Y Z, reset, resize W H, rest\n";
+        "                       pan DX DY, zoom STEPS, fly X Y Z, reset, resize W H, rest\n"
+        "  --window-shot FILE   with --frames: PNG of the last frame's window, panel included\n"
+        "  --stats FILE         frames, batches, preview and batch times, convergence as JSON\n";
   if (command == "lights")
     return
         "usage: vsl lights [SCENE] [options]\n"
@@ -247,6 +249,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--frames" && o.command == "view") o.frames = int(parse_int(a, value(), 1, 1 << 30));
     else if (a == "--screenshot" && o.command == "view") o.screenshot = value();
     else if (a == "--camera-path" && o.command == "view") o.camera_path = value();
+    else if (a == "--window-shot" && o.command == "view") o.window_shot = value();
     else if (!a.empty() && a[0] == '-') fail("unknown option '", a, "' (try 'vsl help ", o.command, "')");
     else if (o.command == "compare" && o.image.empty()) o.image = a;
     else if (o.command == "compare" && o.reference.empty()) o.reference = a;
@@ -271,6 +274,11 @@ Options parse_options(int argc, const char* const* argv) {
     if (!o.screenshot.empty()) {
       const std::string ext = std::filesystem::path(o.screenshot).extension().string();
       if (ext != ".exr" && ext != ".png") fail("--screenshot: expected a .exr or .png file name, got '", o.screenshot, "'");
+    }
+    if (!o.window_shot.empty()) {
+      if (std::filesystem::path(o.window_shot).extension() != ".png")
+        fail("--window-shot: expected a .png file name, got '", o.window_shot, "'");
+      if (o.frames == 0) fail("--window-shot needs --frames N (it captures the last frame)");
     }
   }
   if (o.command == "render" && !o.help) {

@@ -34,6 +34,7 @@ struct Options {
   int frames = 0;                 // --frames N: run N frames, then exit (0 = until closed)
   std::string screenshot;         // --screenshot FILE.exr|.png: written on exit (and by F12)
   std::string camera_path;        // --camera-path FILE: one scripted action per frame
+  std::string window_shot;        // --window-shot FILE.png: the last frame's window, panel included
   std::set<std::string> given;    // every flag on the command line, for per-command defaults
   // Virtual lights (vsl lights; later render --method vsl).
   std::uint64_t lights = 10000;  // --lights: target count of virtual lights

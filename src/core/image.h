@@ -39,6 +39,8 @@ Image read_exr(const std::string& path, Metadata* meta = nullptr);
 
 // 8-bit sRGB RGB of the image scaled by 2^exposure_ev (alpha is dropped).
 void write_png(const std::string& path, const Image& img, float exposure_ev = 0.0f);
+// 8-bit RGB pixels as they are (e.g. a window capture), top row first.
+void write_png_rgb8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
 // IEC 61966-2-1 piecewise transfer, clamped to [0, 1], rounded; NaN -> 0.
 std::uint8_t to_srgb8(float linear);
 

@@ -35,13 +35,18 @@ void write_png(const std::string& path, const Image& img, float exposure_ev) {
   std::vector<std::uint8_t> rgb(std::size_t(img.width) * img.height * 3);
   for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i)
     for (int c = 0; c < 3; ++c) rgb[3 * i + c] = to_srgb8(img.rgba[4 * i + c] * scale);
+  write_png_rgb8(path, img.width, img.height, rgb);
+}
 
+void write_png_rgb8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
+  if (width <= 0 || height <= 0 || rgb.size() != std::size_t(width) * height * 3)
+    vsl::fail(path, ": cannot write: ", width, "x", height, " image holds ", rgb.size(), " bytes");
   AtomicFile file(path);
   // stb calls back with C frames on the stack: record failures, don't throw.
   auto sink = [](void* ctx, void* data, int size) {
     static_cast<AtomicFile*>(ctx)->write(data, std::size_t(size));
   };
-  if (!stbi_write_png_to_func(sink, &file, img.width, img.height, 3, rgb.data(), img.width * 3))
+  if (!stbi_write_png_to_func(sink, &file, width, height, 3, rgb.data(), width * 3))
     file.abandon("PNG encoding failed");
   file.commit();
 }

@@ -157,7 +157,9 @@ void Presenter::create_swapchain(int width, int height) {
   ci.imageColorSpace = format_.colorSpace;
   ci.imageExtent = extent_;
   ci.imageArrayLayers = 1;
-  ci.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  can_capture_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
+  ci.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                  (can_capture_ ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
   ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   ci.preTransform = caps.currentTransform;
   ci.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
@@ -274,6 +276,28 @@ bool Presenter::present(const std::vector<std::uint8_t>& rgba, int w, int h,
   vkCmdBeginRenderPass(cb_, &rb, VK_SUBPASS_CONTENTS_INLINE);
   if (overlay) overlay(cb_);
   vkCmdEndRenderPass(cb_);
+  const bool capture = capture_wanted_ && can_capture_;
+  if (capture) {
+    capture_extent_ = extent_;
+    capture_ = Buffer(ctx_, VkDeviceSize(extent_.width) * extent_.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    image_barrier(cb_, images_[index], VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                  VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+    VkBufferImageCopy back{};
+    back.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    back.imageExtent = {extent_.width, extent_.height, 1};
+    vkCmdCopyImageToBuffer(cb_, images_[index], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, capture_.handle(), 1, &back);
+    image_barrier(cb_, images_[index], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0);
+    VkBufferMemoryBarrier hb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+    hb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    hb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    hb.srcQueueFamilyIndex = hb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    hb.buffer = capture_.handle();
+    hb.size = VK_WHOLE_SIZE;
+    vkCmdPipelineBarrier(cb_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &hb, 0,
+                         nullptr);
+  }
   VK_CHECK(vkEndCommandBuffer(cb_));
 
   const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
@@ -299,10 +323,28 @@ bool Presenter::present(const std::vector<std::uint8_t>& rgba, int w, int h,
   if (wait == VK_TIMEOUT) fail("view: a frame did not finish within 60 s (", ctx_.device_name(), ")");
   VK_CHECK(wait);
   VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
+  if (capture) capture_wanted_ = false, captured_ = true;
   if (r == VK_ERROR_SURFACE_LOST_KHR) fail("view: the window's surface was lost");
   if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) return false;
   VK_CHECK(r);
   return fresh;
+}
+
+bool Presenter::request_capture() {
+  capture_wanted_ = can_capture_;
+  return can_capture_;
+}
+
+bool Presenter::take_capture(std::vector<std::uint8_t>& rgb, int& w, int& h) {
+  if (!captured_) return false;
+  captured_ = false;
+  w = int(capture_extent_.width), h = int(capture_extent_.height);
+  const auto* src = static_cast<const std::uint8_t*>(capture_.mapped());
+  const bool bgr = format_.format == VK_FORMAT_B8G8R8A8_UNORM || format_.format == VK_FORMAT_B8G8R8A8_SRGB;
+  rgb.resize(std::size_t(w) * h * 3);
+  for (std::size_t i = 0; i < std::size_t(w) * h; ++i)
+    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = src[4 * i + (bgr ? 2 - c : c)];
+  return true;
 }
 
 }  // namespace vsl

@@ -43,6 +43,11 @@ class Presenter {
   bool present(const std::vector<std::uint8_t>& rgba, int w, int h,
                const std::function<void(VkCommandBuffer)>& overlay);
 
+  // Asks the next present() to read the window back (image and panel) as
+  // 8-bit sRGB RGB; false if the swapchain cannot be a transfer source.
+  bool request_capture();
+  bool take_capture(std::vector<std::uint8_t>& rgb, int& w, int& h);
+
  private:
   void create_swapchain(int width, int height);
   void destroy_swapchain();
@@ -64,6 +69,9 @@ class Presenter {
   Buffer staging_;
   Image2D source_;  // the shown image at its own size
   VkFilter filter_ = VK_FILTER_NEAREST;
+  bool can_capture_ = false, capture_wanted_ = false, captured_ = false;
+  Buffer capture_;
+  VkExtent2D capture_extent_{};
 };
 
 }  // namespace vsl

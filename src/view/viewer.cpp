@@ -128,6 +128,7 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
   const std::vector<ScriptAction> script = cfg.camera_path.empty() ? std::vector<ScriptAction>{}
                                                                    : read_script(cfg.camera_path);
   if (!cfg.screenshot.empty()) check_writable(cfg.screenshot);
+  if (!cfg.window_shot.empty()) check_writable(cfg.window_shot);
   Window window(cfg.render.width, cfg.render.height, "vsl view: " + cfg.scene_name);
   ContextOptions co;
   co.device = cfg.device;
@@ -280,6 +281,9 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
         std::fprintf(stderr, "vsl: %s\n", info.message.c_str());
         screenshot_now = false;
       }
+      const bool last = cfg.frames > 0 && result.frames + 1 == cfg.frames;
+      if (last && !cfg.window_shot.empty() && !presenter.request_capture())
+        fail("view: --window-shot: this swapchain cannot be read back on ", ctx.device_name());
       if (!presenter.present(to_display(shown, exposure), shown.width, shown.height,
                              [&](VkCommandBuffer cb) { gui.record(cb); })) {
         window.framebuffer_size(fb_w, fb_h);
@@ -297,6 +301,12 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
     if (!cfg.screenshot.empty() && shown.valid()) {
       const std::string what = write_screenshot(cfg.screenshot, shown, exposure);
       if (!cfg.render.quiet) std::fprintf(stderr, "vsl: wrote %s\n", what.c_str());
+    }
+    if (!cfg.window_shot.empty()) {
+      std::vector<std::uint8_t> rgb;
+      int w = 0, h = 0;
+      if (!presenter.take_capture(rgb, w, h)) fail("view: --window-shot: the last frame was not presented");
+      write_png_rgb8(cfg.window_shot, w, h, rgb);
     }
     result.batches = progressive.count();
     result.relative_error = progressive.relative_error();

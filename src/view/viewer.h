@@ -19,6 +19,7 @@ struct ViewerConfig {
   float exposure = 0.0f;
   int frames = 0;                       // 0 = until the window closes
   std::string screenshot;               // written on exit when set
+  std::string window_shot;              // PNG of the last frame's window, panel included (with frames)
   std::string camera_path;              // scripted actions, one per frame
   std::string device;
   bool validation = false, sync_validation = false;
