@@ -212,7 +212,12 @@ Context::Context(const ContextOptions& opts) {
       if ((qf[i].queueFlags & need) != need) continue;
       VkBool32 present = VK_TRUE;
       if (surface_) VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(physical_, i, surface_, &present));
-      if (present) { queue_family_ = i; found = true; break; }
+      if (present) {
+        queue_family_ = i;
+        timestamp_bits_ = qf[i].timestampValidBits;
+        found = true;
+        break;
+      }
     }
     if (!found) fail(device_name_, surface_ ? ": no graphics+compute queue that presents to the window" : ": no graphics+compute queue");
 

@@ -53,6 +53,9 @@ class Context {
   const std::string& device_name() const { return device_name_; }
   bool validation() const { return validation_; }
   VkSurfaceKHR surface() const { return surface_; }  // VK_NULL_HANDLE when headless
+  // The queue's timestampValidBits: 0 = no timestamps on it; below 64 the
+  // counter wraps, and differences are taken modulo 2^bits.
+  uint32_t timestamp_valid_bits() const { return timestamp_bits_; }
 
   // Warnings and errors reported by the validation layer so far.
   int validation_messages() const { return messages_.load(); }
@@ -82,6 +85,7 @@ class Context {
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
   uint32_t queue_family_ = 0;
+  uint32_t timestamp_bits_ = 0;
   VkCommandPool pool_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties props_{};

@@ -7,7 +7,10 @@ namespace vsl {
 
 GpuTimer::GpuTimer(Context& ctx, uint32_t capacity) : ctx_(&ctx), capacity_(capacity) {
   const auto& limits = ctx.properties().limits;
-  supported_ = limits.timestampComputeAndGraphics == VK_TRUE;
+  // timestampComputeAndGraphics promises timestamps on every graphics and
+  // compute queue; without it the queue's own valid bits decide.
+  bits_ = ctx.timestamp_valid_bits();
+  supported_ = bits_ > 0 && limits.timestampPeriod > 0.0f;
   period_ns_ = limits.timestampPeriod;
   if (!supported_) return;
   VkQueryPoolCreateInfo ci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -42,11 +45,20 @@ std::vector<std::pair<std::string, double>> GpuTimer::collect() {
   VK_CHECK(vkGetQueryPoolResults(ctx_->device(), pool_, 0, used_, ts.size() * sizeof(uint64_t),
                                  ts.data(), sizeof(uint64_t),
                                  VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-  for (uint32_t i = 0; i + 1 < used_; i += 2) {
-    const uint64_t dt = ts[i + 1] >= ts[i] ? ts[i + 1] - ts[i] : 0;
-    out.emplace_back(stages_[i / 2], double(dt) * period_ns_ * 1e-9);
-  }
+  for (uint32_t i = 0; i + 1 < used_; i += 2) out.emplace_back(stages_[i / 2], seconds_between(ts[i], ts[i + 1]));
   return out;
+}
+
+double timestamp_seconds(uint64_t begin, uint64_t end, uint32_t valid_bits, double period_ns) {
+  // Only the low `valid_bits` bits are meaningful; a wrap between the two
+  // reads is undone by the modular difference.
+  const uint64_t mask = valid_bits >= 64 ? ~uint64_t(0) : (uint64_t(1) << valid_bits) - 1;
+  const uint64_t dt = ((end & mask) - (begin & mask)) & mask;
+  return double(dt) * period_ns * 1e-9;
+}
+
+double GpuTimer::seconds_between(uint64_t begin, uint64_t end) const {
+  return timestamp_seconds(begin, end, bits_, period_ns_);
 }
 
 }  // namespace vsl
