@@ -1,5 +1,5 @@
 # One static library per layer; each links only the layers under it:
-# core -> scene -> host/gpu -> render -> view -> app.
+# core -> scene -> host/gpu -> render -> view/bench -> app.
 function(vsl_layer name)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX "/main\\.cpp$")
@@ -30,8 +30,12 @@ vsl_layer(view)
 # ImGui's backends are in Debian's static libimgui.a; they need GLFW and Vulkan.
 target_link_libraries(vsl_view PUBLIC vsl_render vsl_host PRIVATE PkgConfig::IMGUI glfw Vulkan::Vulkan)
 
+vsl_layer(bench)
+target_link_libraries(vsl_bench PUBLIC vsl_render vsl_host PRIVATE benchmark::benchmark)
+add_dependencies(vsl_bench vsl_version)
+
 vsl_layer(app)
-target_link_libraries(vsl_app PUBLIC vsl_view vsl_render vsl_host nlohmann_json::nlohmann_json)
+target_link_libraries(vsl_app PUBLIC vsl_view vsl_bench vsl_render vsl_host nlohmann_json::nlohmann_json)
 add_dependencies(vsl_app vsl_version)
 
 add_executable(vsl app/main.cpp)

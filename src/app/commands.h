@@ -9,6 +9,7 @@ namespace vsl {
 
 int cmd_render(const Options& o);
 int cmd_view(const Options& o);
+int cmd_bench(const Options& o);
 int cmd_devices(const Options& o);
 int cmd_lights(const Options& o);
 // Metrics of IMAGE against REFERENCE; 4 if a --fail-above limit is exceeded.

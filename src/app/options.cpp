@@ -145,6 +145,20 @@ std::string usage(const std::string& command) {
         "                       pan DX DY, zoom STEPS, fly X Y Z, reset, resize W H, rest\n"
         "  --window-shot FILE   with --frames: PNG of the last frame's window, panel included\n"
         "  --stats FILE         frames, batches, preview and batch times, convergence as JSON\n";
+  if (command == "bench")
+    return
+        "usage: vsl bench [options]\n"
+        "  Benchmarks the renderer's stages with Google Benchmark: GPU cases report\n"
+        "  manual time from timestamp queries; a calibration kernel (288 FLOP and one\n"
+        "  shadow lookup per sample) runs first, and shading cases report\n"
+        "  ratio_to_calibration = ns_per_sample / its ns per sample.\n"
+        "\n"
+        "  --quick              the short CI set (under 60 s on 2 cores)\n"
+        "  --json FILE          Google Benchmark JSON (for tools/bench_compare.py)\n"
+        "  --filter REGEX       only the cases whose names match\n"
+        "  --repetitions N      repeat each case N times; adds mean/median/stddev\n"
+        "  --list               print the case names\n"
+        "  --device NAME|INDEX  Vulkan device\n";
   if (command == "lights")
     return
         "usage: vsl lights [SCENE] [options]\n"
@@ -184,6 +198,7 @@ std::string usage(const std::string& command) {
       "commands:\n"
       "  render    render a scene headless to EXR and PNG\n"
       "  view      open an interactive viewer window\n"
+      "  bench     benchmark the renderer's stages (Google Benchmark)\n"
       "  lights    trace virtual lights and summarise them\n"
       "  compare   error metrics of an EXR against a reference EXR\n"
       "  devices   list Vulkan devices\n"
@@ -202,7 +217,7 @@ Options parse_options(int argc, const char* const* argv) {
     if (argc > 2) o.scene = argv[2];
     return o;
   }
-  if (o.command != "render" && o.command != "view" && o.command != "lights" && o.command != "compare" &&
+  if (o.command != "render" && o.command != "view" && o.command != "bench" && o.command != "lights" && o.command != "compare" &&
       o.command != "devices" && o.command != "version")
     fail("unknown command '", o.command, "' (try 'vsl help')");
 
@@ -250,6 +265,10 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--screenshot" && o.command == "view") o.screenshot = value();
     else if (a == "--camera-path" && o.command == "view") o.camera_path = value();
     else if (a == "--window-shot" && o.command == "view") o.window_shot = value();
+    else if (a == "--quick" && o.command == "bench") o.quick = true;
+    else if (a == "--filter" && o.command == "bench") o.filter = value();
+    else if (a == "--repetitions" && o.command == "bench") o.repetitions = int(parse_int(a, value(), 1, 1000));
+    else if (a == "--list" && o.command == "bench") o.list = true;
     else if (!a.empty() && a[0] == '-') fail("unknown option '", a, "' (try 'vsl help ", o.command, "')");
     else if (o.command == "compare" && o.image.empty()) o.image = a;
     else if (o.command == "compare" && o.reference.empty()) o.reference = a;

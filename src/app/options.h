@@ -35,6 +35,11 @@ struct Options {
   std::string screenshot;         // --screenshot FILE.exr|.png: written on exit (and by F12)
   std::string camera_path;        // --camera-path FILE: one scripted action per frame
   std::string window_shot;        // --window-shot FILE.png: the last frame's window, panel included
+  // vsl bench.
+  bool quick = false;       // --quick: the CI set
+  std::string filter;       // --filter REGEX
+  int repetitions = 1;      // --repetitions N
+  bool list = false;        // --list
   std::set<std::string> given;    // every flag on the command line, for per-command defaults
   // Virtual lights (vsl lights; later render --method vsl).
   std::uint64_t lights = 10000;  // --lights: target count of virtual lights

@@ -39,6 +39,19 @@ PipelineLayout make_pipeline_layout(Context& ctx, const std::vector<VkDescriptor
   return PipelineLayout(ctx.device(), l);
 }
 
+Sampler make_compare_sampler(Context& ctx) {
+  VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  si.magFilter = VK_FILTER_NEAREST;
+  si.minFilter = VK_FILTER_NEAREST;
+  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  si.compareEnable = VK_TRUE;
+  si.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  si.maxLod = 0.0f;
+  VkSampler s;
+  VK_CHECK(vkCreateSampler(ctx.device(), &si, nullptr, &s));
+  return Sampler(ctx.device(), s);
+}
+
 void Specialization::add(uint32_t v) {
   entries.push_back({uint32_t(entries.size()), uint32_t(values.size() * 4), 4});
   values.push_back(v);

@@ -58,6 +58,10 @@ DescriptorPool make_descriptor_pool(Context& ctx, const std::vector<VkDescriptor
 VkDescriptorSet allocate_set(Context& ctx, VkDescriptorPool pool, VkDescriptorSetLayout layout);
 
 // Descriptor writes collected, then flushed in one vkUpdateDescriptorSets.
+// The shadow-map sampler: nearest (D32 has no linear filter on lavapipe),
+// clamped, comparing LESS_OR_EQUAL (lit when not behind the map).
+Sampler make_compare_sampler(Context& ctx);
+
 class DescriptorWriter {
  public:
   explicit DescriptorWriter(VkDescriptorSet set) : set_(set) {}

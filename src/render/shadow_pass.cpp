@@ -20,16 +20,7 @@ ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution,
   d.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
   maps_ = Image2D(ctx, d);
 
-  VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  si.magFilter = VK_FILTER_NEAREST;  // D32 has no linear filter on lavapipe
-  si.minFilter = VK_FILTER_NEAREST;
-  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  si.compareEnable = VK_TRUE;
-  si.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;  // lit when the point is not behind the map
-  si.maxLod = 0.0f;
-  VkSampler s;
-  VK_CHECK(vkCreateSampler(ctx.device(), &si, nullptr, &s));
-  sampler_ = Sampler(ctx.device(), s);
+  sampler_ = make_compare_sampler(ctx);
 
   RenderPassDesc rd;
   rd.depth = VK_FORMAT_D32_SFLOAT;

@@ -1,0 +1,286 @@
+#include "bench/cases.h"
+
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+
+#include "bench/bench_scene.h"
+#include "core/error.h"
+#include "core/random.h"
+#include "host/mrcs.h"
+#include "host/path_tracer.h"
+#include "host/ray_scene.h"
+#include "render/many_light.h"
+#include "scene/builtin.h"
+
+namespace vsl {
+
+namespace {
+
+using benchmark::State;
+
+RenderSettings base_settings(int res) {
+  RenderSettings s;
+  s.quiet = true;
+  s.width = s.height = res;
+  s.cols = 0;  // brute force: every light is a column
+  s.spp = 1;
+  return s;
+}
+
+// Light batches of `per_batch` hemicubes (6 layers each with the stride workaround).
+std::size_t budget_for(int per_batch, int shadow_res) {
+  return std::size_t(per_batch) * 6 * std::size_t(shadow_res) * shadow_res * 4;
+}
+
+const char* method_label(Method m) { return method_name(m); }
+
+struct ColumnCase {
+  std::string name;
+  PlaneMaterial material;
+  Method method = Method::Vsl;
+  int lights = 16, res = 64, per_batch = 64;
+  float radius = 0.3f, multiplier = 1.0f;
+};
+
+void add_column_case(Context& ctx, const BenchConfig& cfg, const ColumnCase& c) {
+  benchmark::RegisterBenchmark(c.name.c_str(), [&ctx, cfg, c](State& st) {
+    const Scene plane = bench_plane(c.material);
+    const auto lights = bench_lights(plane, c.lights, c.radius);
+    RenderSettings s = base_settings(c.res);
+    s.method = c.method;
+    s.vsl_samples = c.multiplier;
+    s.shadow_memory = budget_for(c.per_batch, s.light_shadow_resolution);
+    const ShadingWork work = shading_work(plane, lights, c.res, c.res, c.method, c.multiplier);
+    double total = 0.0;
+    for (auto _ : st) {
+      const RenderResult r = render_lights(ctx, plane, s, lights);
+      const double t = r.stats.time("columns");
+      if (!(t > 0.0)) {
+        st.SkipWithError("no GPU time for the columns stage (timestamps unsupported?)");
+        break;
+      }
+      st.SetIterationTime(t);
+      total += t;
+    }
+    const double per = total / double(std::max<benchmark::IterationCount>(st.iterations(), 1));
+    const double ns_sample = per * 1e9 / double(std::max<std::uint64_t>(work.samples, 1));
+    st.counters["pixels"] = double(c.res) * c.res;
+    st.counters["lights"] = c.lights;
+    st.counters["samples"] = double(work.samples);
+    st.counters["mis_fraction"] = work.samples ? double(work.mis_samples) / double(work.samples) : 0.0;
+    st.counters["lights_per_batch"] = std::min(c.lights, c.per_batch);
+    st.counters["ns_per_sample"] = ns_sample;
+    st.counters["ns_per_pair"] = per * 1e9 / double(std::max<std::uint64_t>(work.pairs, 1));
+    st.counters["ratio_to_calibration"] = ns_sample / cfg.calibration.ns_per_sample;
+  })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(cfg.quick ? 1 : 3);
+}
+
+void add_shadow_case(Context& ctx, const BenchConfig& cfg, int res, int per_batch, int cells) {
+  const std::string name = "shadow_maps/res:" + std::to_string(res) + "/batch:" + std::to_string(per_batch) +
+                           "/triangles:" + std::to_string(2 * cells * cells);
+  benchmark::RegisterBenchmark(name.c_str(), [&ctx, res, per_batch, cells](State& st) {
+    const Scene plane = bench_plane({}, cells);
+    const auto lights = bench_lights(plane, 2 * per_batch, 0.3f);
+    RenderSettings s = base_settings(8);  // shading a few pixels: the maps dominate
+    s.light_shadow_resolution = res;
+    s.shadow_memory = budget_for(per_batch, res);
+    double total = 0.0;
+    std::size_t maps = 0;
+    for (auto _ : st) {
+      const RenderResult r = render_lights(ctx, plane, s, lights);
+      const double t = r.stats.time("shadow_maps");
+      if (!(t > 0.0)) {
+        st.SkipWithError("no GPU time for the shadow-map stage");
+        break;
+      }
+      st.SetIterationTime(t);
+      total += t;
+      maps = r.stats.shadow_maps;
+    }
+    const double per = total / double(std::max<benchmark::IterationCount>(st.iterations(), 1));
+    st.counters["shadow_maps"] = double(maps);
+    st.counters["triangles"] = double(plane.triangle_count());
+    st.counters["shadow_maps_per_second"] = per > 0.0 ? double(maps) / per : 0.0;
+    st.counters["ns_per_triangle_view"] = per * 1e9 / double(std::max<std::size_t>(maps * plane.triangle_count(), 1));
+  })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(cfg.quick ? 1 : 3);
+}
+
+void add_rows_case(Context& ctx, const BenchConfig& cfg, int n_lights, int rows) {
+  const std::string name = "rows/lights:" + std::to_string(n_lights) + "/rows:" + std::to_string(rows);
+  benchmark::RegisterBenchmark(name.c_str(), [&ctx, n_lights, rows](State& st) {
+    const Scene plane = bench_plane({});
+    const auto lights = bench_lights(plane, n_lights, 0.3f);
+    RenderSettings s = base_settings(64);
+    s.rows = rows;
+    s.cols = 8;
+    double total = 0.0;
+    for (auto _ : st) {
+      const RenderResult r = render_lights(ctx, plane, s, lights);
+      const double t = r.stats.time("rows");
+      if (!(t > 0.0)) {
+        st.SkipWithError("no GPU time for the rows stage");
+        break;
+      }
+      st.SetIterationTime(t);
+      total += t;
+    }
+    const double per = total / double(std::max<benchmark::IterationCount>(st.iterations(), 1));
+    st.counters["rows"] = rows;
+    st.counters["lights"] = n_lights;
+    st.counters["ns_per_entry"] = per * 1e9 / (double(rows) * n_lights);
+  })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(cfg.quick ? 1 : 3);
+}
+
+void add_host_cases(const BenchConfig& cfg) {
+  for (const std::uint32_t lights : cfg.quick ? std::vector<std::uint32_t>{10000} : std::vector<std::uint32_t>{10000, 100000}) {
+    const std::uint32_t rows = 300, clusters = 300;
+    const std::string name = "clustering/lights:" + std::to_string(lights) + "/rows:" + std::to_string(rows) +
+                             "/clusters:" + std::to_string(clusters);
+    benchmark::RegisterBenchmark(name.c_str(), [lights, rows, clusters](State& st) {
+      ReducedMatrix m;
+      m.rows = rows;
+      m.cols = lights;
+      m.rgb.resize(std::size_t(rows) * lights);
+      Pcg32 rng(3, 1);
+      // Heavy-tailed columns, as real reduced matrices are.
+      for (auto& v : m.rgb) v = glm::vec3(std::pow(rng.uniform(), 4.0f));
+      ClusterOptions o;
+      o.clusters = clusters;
+      for (auto _ : st) benchmark::DoNotOptimize(cluster_lights(m, o));
+      st.counters["lights"] = lights;
+      st.counters["lights_per_second"] = benchmark::Counter(double(lights), benchmark::Counter::kIsIterationInvariantRate);
+    })->Unit(benchmark::kMillisecond)->Iterations(cfg.quick ? 1 : 5);
+  }
+  for (const std::uint64_t n : cfg.quick ? std::vector<std::uint64_t>{10000} : std::vector<std::uint64_t>{10000, 100000, 1000000}) {
+    const std::string name = "lights/trace_and_radius/cornell-glossy/lights:" + std::to_string(n);
+    benchmark::RegisterBenchmark(name.c_str(), [n](State& st) {
+      const Scene scene = load_scene("cornell-glossy");
+      RenderSettings s;
+      s.lights = n;
+      s.quiet = true;
+      std::size_t made = 0;
+      for (auto _ : st) made = make_virtual_lights(scene, s).size();
+      st.counters["lights"] = double(made);
+      st.counters["lights_per_second"] = benchmark::Counter(double(made), benchmark::Counter::kIsIterationInvariantRate);
+    })->Unit(benchmark::kMillisecond)->Iterations(cfg.quick ? 1 : 3);
+  }
+  for (const char* scene_name : cfg.quick ? std::vector<const char*>{"cornell-glossy"}
+                                          : std::vector<const char*>{"cornell", "cornell-glossy", "tableau", "hall", "furnace"}) {
+    const int res = cfg.quick ? 64 : 128;
+    const std::string name = std::string("pt/") + scene_name + "/res:" + std::to_string(res);
+    benchmark::RegisterBenchmark(name.c_str(), [scene_name, res](State& st) {
+      const Scene scene = load_scene(scene_name);
+      const RayScene rays(scene);
+      PathTracerOptions o;
+      o.width = o.height = res;
+      o.spp = 4;
+      std::uint64_t paths = 0, n_rays = 0;
+      for (auto _ : st) {
+        const PathTraceResult r = path_trace(scene, rays, o);
+        paths += r.paths;
+        n_rays += r.rays;
+      }
+      st.counters["paths_per_second"] = benchmark::Counter(double(paths), benchmark::Counter::kIsRate);
+      st.counters["rays_per_second"] = benchmark::Counter(double(n_rays), benchmark::Counter::kIsRate);
+    })->Unit(benchmark::kMillisecond)->Iterations(cfg.quick ? 1 : 3);
+  }
+}
+
+}  // namespace
+
+void register_cases(Context& ctx, const BenchConfig& cfg) {
+  const int iterations = cfg.quick ? 1 : 5;
+  const bool quick = cfg.quick;
+  benchmark::RegisterBenchmark("calibration/fma288_gather1", [&ctx, quick](State& st) {
+    Calibration c;
+    for (auto _ : st) {
+      c = run_calibration(ctx, quick ? 16384 : 65536, 64);
+      if (!(c.seconds > 0.0)) {
+        st.SkipWithError("no GPU time for the calibration kernel");
+        break;
+      }
+      st.SetIterationTime(c.seconds);
+    }
+    st.counters["samples"] = double(c.samples);
+    st.counters["ns_per_sample"] = c.ns_per_sample;
+    st.counters["gflops"] = c.gflops;
+  })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(iterations);
+
+  // Column shading: each material specialization and method.
+  const PlaneMaterial diffuse{1.0f, 0.0f, 0.0f}, glossy{0.2f, 1.0f, 0.0f}, aniso{0.3f, 1.0f, 0.8f};
+  const std::pair<const char*, PlaneMaterial> materials[] = {{"diffuse", diffuse}, {"glossy", glossy}, {"anisotropic", aniso}};
+  for (const auto& [mat_name, mat] : materials)
+    for (Method m : {Method::Vsl, Method::Vpl, Method::VplClamped}) {
+      ColumnCase c;
+      c.material = mat;
+      c.method = m;
+      c.lights = quick ? 16 : 64;
+      c.res = quick ? 64 : 128;
+      c.name = std::string("columns/") + mat_name + "/" + method_label(m) + "/lights:" + std::to_string(c.lights) +
+               "/res:" + std::to_string(c.res);
+      add_column_case(ctx, cfg, c);
+    }
+  // Small cones take the cone-only branch; sample multipliers; lights per batch.
+  for (float radius : quick ? std::vector<float>{0.01f} : std::vector<float>{0.01f, 0.1f, 1.0f}) {
+    ColumnCase c;
+    c.radius = radius;
+    c.lights = quick ? 16 : 64;
+    c.res = quick ? 64 : 128;
+    c.name = "columns/glossy/vsl/radius:" + std::to_string(radius).substr(0, 4) + "/lights:" + std::to_string(c.lights);
+    c.material = glossy;
+    add_column_case(ctx, cfg, c);
+  }
+  for (int per_batch : quick ? std::vector<int>{4} : std::vector<int>{1, 4, 16, 64}) {
+    ColumnCase c;
+    c.lights = quick ? 16 : 64;
+    c.res = quick ? 64 : 128;
+    c.per_batch = per_batch;
+    c.name = "columns/diffuse/vsl/lights_per_batch:" + std::to_string(per_batch);
+    add_column_case(ctx, cfg, c);
+  }
+  // Scaling: cost against lights, pixels and samples (docs/bench.md).
+  if (!quick) {
+    for (int n : {8, 16, 32, 64, 128, 256, 512}) {
+      ColumnCase c;
+      c.lights = n;
+      c.res = 96;
+      c.name = "scaling/lights:" + std::to_string(n);
+      add_column_case(ctx, cfg, c);
+    }
+    for (int r : {16, 32, 64, 128, 256, 512}) {
+      ColumnCase c;
+      c.lights = 32;
+      c.res = r;
+      c.name = "scaling/pixels:" + std::to_string(r * r);
+      add_column_case(ctx, cfg, c);
+    }
+    for (float m : {1.0f, 2.0f, 4.0f, 8.0f, 16.0f, 32.0f}) {
+      ColumnCase c;
+      c.lights = 32;
+      c.res = 96;
+      c.radius = 0.6f;
+      c.multiplier = m;
+      c.name = "scaling/samples:x" + std::to_string(int(m));
+      add_column_case(ctx, cfg, c);
+    }
+  }
+  // Shadow maps: resolution, batch size, triangles.
+  if (quick) {
+    add_shadow_case(ctx, cfg, 256, 16, 8);
+  } else {
+    for (int res : {128, 256, 512}) add_shadow_case(ctx, cfg, res, 16, 8);
+    for (int batch : {1, 4, 16, 64}) add_shadow_case(ctx, cfg, 256, batch, 8);
+    for (int cells : {1, 16, 64, 128}) add_shadow_case(ctx, cfg, 256, 16, cells);
+  }
+  if (quick) {
+    add_rows_case(ctx, cfg, 1000, 32);
+  } else {
+    for (int n : {1000, 10000}) add_rows_case(ctx, cfg, n, 100);
+    add_rows_case(ctx, cfg, 10000, 300);
+  }
+  add_host_cases(cfg);
+}
+
+}  // namespace vsl
