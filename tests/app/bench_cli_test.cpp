@@ -68,6 +68,36 @@ TEST(BenchCli, QuickRunWritesSaneGoogleBenchmarkJson) {
   EXPECT_GE(shadows, 1);
   EXPECT_GE(rows, 1);
   EXPECT_GE(host, 3);  // clustering, light tracing, path tracing
+
+  // tools/bench_compare.py on this run: against itself nothing regresses; a
+  // case made 1.5x slower is flagged; every GPU case and the calibration
+  // 2x slower (a slower device) is no regression once normalised.
+  const std::string compare = "python3 '" VSL_SOURCE_DIR "/tools/bench_compare.py' " + (dir / "b.json") + " ";
+  auto same = test::run_command(compare + (dir / "b.json") + " 2>&1");
+  EXPECT_EQ(same.status, 0) << same.output;
+  nlohmann::json slow = j, device = j;
+  std::string slowed;
+  for (auto& c : slow["benchmarks"])
+    if (starts_with(c["name"].get<std::string>(), "columns/glossy/vsl/")) {
+      c["real_time"] = c["real_time"].get<double>() * 1.5;
+      slowed = c["name"].get<std::string>();
+      break;
+    }
+  for (auto& c : device["benchmarks"])
+    if (c["name"].get<std::string>().find("/manual_time") != std::string::npos)
+      c["real_time"] = c["real_time"].get<double>() * 2.0;
+  std::ofstream(dir / "slow.json") << slow.dump();
+  std::ofstream(dir / "device.json") << device.dump();
+  auto flagged = test::run_command(compare + (dir / "slow.json") + " 2>&1");
+  EXPECT_EQ(flagged.status, 1) << flagged.output;
+  EXPECT_NE(flagged.output.find("1 regression(s)"), std::string::npos) << flagged.output;
+  EXPECT_NE(flagged.output.find(slowed), std::string::npos) << flagged.output;
+  auto normalised = test::run_command(compare + (dir / "device.json") + " 2>&1");
+  EXPECT_EQ(normalised.status, 0) << normalised.output;
+  EXPECT_NE(normalised.output.find("calibration ratio (contender / baseline): 2.000"), std::string::npos)
+      << normalised.output;
+  auto garbage = test::run_command(compare + "'" VSL_SOURCE_DIR "/README.md' 2>&1");
+  EXPECT_EQ(garbage.status, 2) << garbage.output;
 }
 
 TEST(BenchCli, BadFlagsGetOneLineErrorsAndWriteNothing) {
