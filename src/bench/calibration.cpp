@@ -21,7 +21,8 @@ Calibration run_calibration(Context& ctx, uint32_t invocations, uint32_t samples
   d.format = VK_FORMAT_D32_SFLOAT;
   d.width = d.height = kSide;
   d.layers = kLayers;
-  d.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  // Attachment usage: the read-only depth layout needs it, as shadow maps have it.
+  d.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
   d.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
   Image2D maps(ctx, d);
   Sampler sampler = make_compare_sampler(ctx);
