@@ -117,6 +117,7 @@ int cmd_render(const Options& o) {
   if (cpu) {
     pt = run_path_tracer(o, scene, meta);
     r.image = std::move(pt.image);
+    if (o.render.check) r.stats.nonfinite.emplace_back("path_trace", r.image.count_nonfinite());
   } else {
     r = render(*ctx, scene, o.render);
   }
@@ -167,6 +168,11 @@ int cmd_render(const Options& o) {
     j["host_seconds"] = host;
     j["seconds"] = {{"load", t_load}, {"render", t_render}, {"total", seconds_since(t0)}};
     j["nonfinite_values"] = nonfinite;
+    if (o.render.check) {
+      nlohmann::json c = nlohmann::json::object();
+      for (const auto& [stage, n] : r.stats.nonfinite) c[stage] = n;
+      j["check"] = c;
+    }
     j["validation_messages"] = ctx ? ctx->validation_messages() : 0;
     if (cpu)
       j["path_tracer"] = {{"passes", pt.passes},
@@ -181,7 +187,16 @@ int cmd_render(const Options& o) {
   if (!o.render.quiet)
     std::fprintf(stderr, "vsl: wrote %s and %s (%dx%d, %.2f s)\n", o.exr.c_str(), o.png.c_str(),
                  o.render.width, o.render.height, seconds_since(t0));
-  return ctx ? validation_status(ctx->validation_messages()) : 0;
+  // --check: the first stage with a NaN or Inf is where it came from.
+  std::size_t bad = 0;
+  for (const auto& [stage, n] : r.stats.nonfinite)
+    if (n) {
+      std::fprintf(stderr, "vsl: check: %zu non-finite values after stage '%s'\n", n, stage.c_str());
+      bad += n;
+    }
+  const int status = ctx ? validation_status(ctx->validation_messages()) : 0;
+  if (status) return status;
+  return bad ? 5 : 0;
 }
 
 int cmd_devices(const Options&) {

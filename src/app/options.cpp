@@ -124,6 +124,7 @@ std::string usage(const std::string& command) {
         "  --stats FILE         write stage times and counts as JSON\n"
         "  --device NAME|INDEX  Vulkan device (see 'vsl devices'; default: the best GPU)\n"
         "  --validate           enable the Khronos validation layer; fail on any message\n"
+        "  --check              count NaN/Inf after each stage; exit 5 if any (stats: \"check\")\n"
         "  --quiet              no progress on stderr\n"
         "  -h, --help           this help\n";
   if (command == "view")
@@ -259,6 +260,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--threshold") o.threshold = parse_double(a, value(), 0.0, std::numeric_limits<double>::max());
     else if (a == "--fail-above") o.fail_above.push_back(parse_fail_above(value()));
     else if (a == "--quiet" || a == "-q") r.quiet = true;
+    else if (a == "--check") r.check = true;
     else if (a == "--look-at") o.look_at = parse_look_at(value());
     else if (a == "--fov") o.fov_degrees = parse_float(a, value(), 1e-3, 179.0);
     else if (a == "--frames" && o.command == "view") o.frames = int(parse_int(a, value(), 1, 1 << 30));

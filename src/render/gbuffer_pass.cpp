@@ -18,7 +18,8 @@ GbufferPass::GbufferPass(Context& ctx, const SceneGpu& scene, uint32_t width, ui
     d.format = VK_FORMAT_R32G32B32A32_SFLOAT;
     d.width = width;
     d.height = height;
-    d.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
+    // Transfer source: --check reads the G-buffer back.
+    d.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     img = Image2D(ctx, d);
     views.push_back(img.view());
   }

@@ -21,6 +21,7 @@
 #include "render/gbuffer_pass.h"
 #include "render/lights.h"
 #include "render/accumulate.h"
+#include "render/check.h"
 #include "render/shadow_pass.h"
 #include "shaders/rows_eval.comp.h"
 #include "shaders/rows_setup.comp.h"
@@ -129,6 +130,7 @@ RenderResult render_many(Context& ctx, const Scene& scene, const RenderSettings&
   const double t_lights = since(t);
   RenderResult r = render_lights(ctx, scene, s, lights);
   r.stats.host_seconds.insert(r.stats.host_seconds.begin(), {"lights", t_lights});
+  if (s.check) r.stats.nonfinite.insert(r.stats.nonfinite.begin(), {"lights", nonfinite_lights(lights)});
   return r;
 }
 
@@ -267,6 +269,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
       progress.update(long(b + 1));
     }
     progress.finish();
+    if (s.check) st.nonfinite.emplace_back("rows", nonfinite_matrix(m));
 
     t = Clock::now();
     ClusterOptions co;
@@ -334,6 +337,10 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     shade.dispatch(cb, &push, (W + 7) / 8, (H + 7) / 8);
   };
   result.image = accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, st, desc);
+  if (s.check) {
+    st.nonfinite.emplace_back("gbuffer", nonfinite_gbuffer(ctx, gbuffer));
+    st.nonfinite.emplace_back("columns", result.image.count_nonfinite());
+  }
   return result;
 }
 

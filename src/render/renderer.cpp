@@ -8,6 +8,7 @@
 #include "render/gbuffer_pass.h"
 #include "render/lights.h"
 #include "render/accumulate.h"
+#include "render/check.h"
 #include "render/shade_pass.h"
 #include "render/shadow_pass.h"
 
@@ -62,6 +63,10 @@ RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSetting
   desc.shadow_resolution = uint32_t(s.shadow_resolution);
   desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push) { shade.record(cb, push); };
   result.image = accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, result.stats, desc);
+  if (s.check) {
+    result.stats.nonfinite.emplace_back("gbuffer", nonfinite_gbuffer(ctx, gbuffer));
+    result.stats.nonfinite.emplace_back("shading", result.image.count_nonfinite());
+  }
   return result;
 }
 

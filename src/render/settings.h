@@ -39,6 +39,7 @@ struct RenderSettings {
   float normal_offset = 1.5f;  // shadow normal offset, in texels
   std::size_t shadow_memory = std::size_t(256) << 20;  // bytes of shadow maps per batch
   bool quiet = false;
+  bool check = false;  // --check: count NaN/Inf after each stage (RenderStats::nonfinite)
 };
 
 struct RenderStats {
@@ -50,6 +51,9 @@ struct RenderStats {
   std::size_t virtual_lights = 0;  // traced (after --indirect-only)
   std::size_t rows = 0;            // MRCS rows evaluated
   std::size_t columns = 0;         // lights shaded over the image
+  // --check: NaN/Inf values found after each stage, in order (lights, rows,
+  // gbuffer, then columns or shading).
+  std::vector<std::pair<std::string, std::size_t>> nonfinite;
   void add_time(const std::string& stage, double seconds);
   double time(const std::string& stage) const;
 };
