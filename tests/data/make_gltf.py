@@ -155,6 +155,39 @@ def anisotropic():
     return g.finish()
 
 
+def degenerate():
+    """A lit floor with degenerate geometry for the extremes suite: a zero-area
+    triangle, a collinear one, a 1e-20-sized one, and vertices whose normals are
+    zero (the loader substitutes a unit normal)."""
+    g = Gltf()
+    floor = [(-1, 0, -1), (1, 0, -1), (1, 0, 1), (-1, 0, 1)]
+    lamp = [(-0.25, 1.5, -0.25), (-0.25, 1.5, 0.25), (0.25, 1.5, 0.25), (0.25, 1.5, -0.25)]
+    bad = [(0, 0.5, 0)] * 3 + [(0, 0.4, 0), (0.1, 0.4, 0), (0.2, 0.4, 0)] + \
+          [(0, 0.3, 0), (1e-20, 0.3, 0), (0, 0.3, 1e-20)] + [(-0.5, 0.2, -0.5), (0.5, 0.2, -0.5), (0, 0.6, 0.5)]
+    pos = g.vec3(floor + lamp + bad)
+    nrm = g.vec3([(0, 1, 0)] * 4 + [(0, -1, 0)] * 4 + [(0, 0, 0)] * 12)
+    floor_idx = g.indices([0, 2, 1, 0, 3, 2])
+    lamp_idx = g.indices([4, 6, 5, 4, 7, 6])
+    bad_idx = g.indices(list(range(8, 20)))
+    g.doc["extensionsUsed"] = ["KHR_materials_emissive_strength"]
+    g.doc["materials"] = [
+        {"name": "floor", "pbrMetallicRoughness": {"metallicFactor": 0.0, "roughnessFactor": 0.6}},
+        {"name": "lamp", "emissiveFactor": [1, 1, 1],
+         "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 10}}},
+        {"name": "shards", "doubleSided": True, "pbrMetallicRoughness": {"metallicFactor": 1.0, "roughnessFactor": 0.2}},
+    ]
+    g.doc["meshes"] = [{"primitives": [
+        {"attributes": {"POSITION": pos, "NORMAL": nrm}, "indices": floor_idx, "material": 0},
+        {"attributes": {"POSITION": pos, "NORMAL": nrm}, "indices": lamp_idx, "material": 1},
+        {"attributes": {"POSITION": pos, "NORMAL": nrm}, "indices": bad_idx, "material": 2},
+    ]}]
+    g.doc["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0.9, "znear": 0.01}}]
+    g.doc["nodes"] = [{"mesh": 0}, {"camera": 0, "translation": [0, 0.8, 2.2], "rotation": quat((1, 0, 0), -15)}]
+    g.doc["scenes"] = [{"nodes": [0, 1]}]
+    g.doc["scene"] = 0
+    return g.finish()
+
+
 def lights():
     g = triangle_doc()
     g.doc["extensionsUsed"] = ["KHR_lights_punctual"]
@@ -282,6 +315,9 @@ def malformed():
     nan_blob = f32(0, 0, 0, float("nan"), 0, 0, 0, 1, 0)
     out["nan_position.gltf"] = tri(lambda d: d["buffers"][0].update(
         uri=data_uri(nan_blob + base64.b64decode(d["buffers"][0]["uri"].split(",")[1])[36:])))
+    nan_normals = f32(0, 0, 1, float("nan"), 0, 1, 0, 0, 1)
+    out["nan_normal.gltf"] = tri(lambda d: d["buffers"][0].update(uri=data_uri(
+        (lambda blob: blob[:36] + nan_normals + blob[72:])(base64.b64decode(d["buffers"][0]["uri"].split(",")[1])))))
     out["missing_bin.gltf"] = tri(lambda d: d["buffers"][0].update(uri="does_not_exist.bin"))
     out["bin_size_mismatch.gltf"] = tri(lambda d: d["buffers"][0].update(uri="../tri.bin"))
     out["data_uri_size_mismatch.gltf"] = tri(lambda d: d["buffers"][0].update(byteLength=d["buffers"][0]["byteLength"] + 8))
@@ -355,6 +391,7 @@ def main():
     write(os.path.join(HERE, "flat_normals.gltf"), flat_normals())
     write(os.path.join(HERE, "anisotropic.gltf"), anisotropic())
     write(os.path.join(HERE, "lights.gltf"), lights())
+    write(os.path.join(HERE, "degenerate.gltf"), degenerate())
     write(os.path.join(HERE, "camera_emissive.gltf"), camera_emissive())
     write(os.path.join(HERE, "textured.gltf"), textured())
     write(os.path.join(HERE, "external_bin.gltf"), external_bin())

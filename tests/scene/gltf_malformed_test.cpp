@@ -56,6 +56,7 @@ const Case kCases[] = {
     {"zero_quaternion.gltf", "node 0", "quaternion has zero length"},
     {"matrix_size.gltf", "node 0", "matrix has 15 numbers"},
     {"nan_position.gltf", "accessor 0", "non-finite POSITION"},
+    {"nan_normal.gltf", "accessor 1", "non-finite NORMAL"},
     {"missing_bin.gltf", "buffer 0", "'does_not_exist.bin' not found"},
     {"bin_size_mismatch.gltf", "buffer 0", "is 36 bytes, byteLength is 78"},
     {"data_uri_size_mismatch.gltf", "buffer 0", "data URI holds 78 bytes"},
