@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "host/memory_budget.h"
 #include "core/atomic_file.h"
 #include "core/image.h"
 #include "host/light_tracer.h"
@@ -22,6 +23,7 @@ int cmd_lights(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const RayScene rays(scene);
   LightTraceOptions lo;
+  check_host_memory(o.lights, 0);
   lo.target_lights = o.lights;
   lo.seed = o.render.seed;
   LightSet set = trace_lights(rays, scene, lo);

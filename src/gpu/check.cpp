@@ -44,6 +44,13 @@ const char* vk_result_name(VkResult r) {
 
 void vk_fail(VkResult r, const char* call, const char* file, int line) {
   const char* base = std::strrchr(file, '/');
+  // The two a user can act on get plain words first.
+  if (r == VK_ERROR_DEVICE_LOST)
+    fail("the GPU device was lost (VK_ERROR_DEVICE_LOST from ", call, " at ", base ? base + 1 : file, ":", line,
+         "): the driver reset or crashed; nothing was written");
+  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY)
+    fail("out of ", r == VK_ERROR_OUT_OF_DEVICE_MEMORY ? "GPU" : "host", " memory (", vk_result_name(r), " from ", call,
+         "): use fewer lights, rows or a smaller --res or --shadow-res");
   fail("Vulkan error ", vk_result_name(r), " (", int(r), ") from ", call, " at ",
        base ? base + 1 : file, ":", line);
 }

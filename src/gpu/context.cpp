@@ -117,6 +117,14 @@ std::vector<DeviceInfo> Context::list_devices() {
 
 Context::Context(const ContextOptions& opts) {
   validation_ = opts.validation;
+  // Fault injection for the tests of the failure paths (README, robustness):
+  // VSL_FAULT=device-lost|timeout fails the VSL_FAULT_AFTER-th submit (default 1).
+  if (const char* f = std::getenv("VSL_FAULT"); f && *f) {
+    if (std::strcmp(f, "device-lost") == 0) fault_ = VK_ERROR_DEVICE_LOST;
+    else if (std::strcmp(f, "timeout") == 0) fault_ = VK_TIMEOUT;
+    else fail("VSL_FAULT: unknown fault '", f, "' (device-lost, timeout)");
+    if (const char* n = std::getenv("VSL_FAULT_AFTER"); n && *n) fault_after_ = std::max(1L, std::strtol(n, nullptr, 10));
+  }
   if (validation_ && !has_layer(kValidationLayer))
     fail("validation requested but ", kValidationLayer,
          " is not installed (apt-get install vulkan-validationlayers)");
@@ -326,8 +334,13 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
   // A bounded wait: a hung or lost device becomes an error, not a hang.
   constexpr uint64_t kTimeoutNs = 600ull * 1000 * 1000 * 1000;
   VkResult r = vkWaitForFences(device_, 1, &fence_, VK_TRUE, kTimeoutNs);
-  if (r == VK_TIMEOUT) fail("GPU work did not finish within 600 s (", device_name_, ")");
-  VK_CHECK(r);
+  ++submits_;
+  if (fault_ != VK_SUCCESS && submits_ >= fault_after_) {
+    vkWaitForFences(device_, 1, &fence_, VK_TRUE, kTimeoutNs);  // leave the queue idle for cleanup
+    r = fault_;
+  }
+  if (r == VK_TIMEOUT) fail("GPU work did not finish within 600 s (", device_name_, "); nothing was written");
+  if (r != VK_SUCCESS) vk_fail(r, "vkWaitForFences", __FILE__, __LINE__);
   VK_CHECK(vkResetFences(device_, 1, &fence_));
 }
 

@@ -94,6 +94,9 @@ class Context {
   bool validation_ = false;
   std::atomic<int> messages_{0};
   std::map<std::string, std::shared_ptr<void>> cache_;
+  VkResult fault_ = VK_SUCCESS;  // injected by VSL_FAULT (tests)
+  long fault_after_ = 1;
+  long submits_ = 0;
 };
 
 }  // namespace vsl

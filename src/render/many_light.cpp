@@ -22,6 +22,7 @@
 #include "render/lights.h"
 #include "render/accumulate.h"
 #include "render/check.h"
+#include "host/memory_budget.h"
 #include "render/shadow_pass.h"
 #include "shaders/rows_eval.comp.h"
 #include "shaders/rows_setup.comp.h"
@@ -125,6 +126,14 @@ RenderResult render(Context& ctx, const Scene& scene, const RenderSettings& s) {
 }
 
 RenderResult render_many(Context& ctx, const Scene& scene, const RenderSettings& s) {
+  // Refuse what cannot fit before tracing a single path.
+  const VkDeviceSize range = ctx.properties().limits.maxStorageBufferRange;
+  if (s.lights * sizeof(shader::VslLight) > range)
+    fail("--lights ", s.lights, ": the light records need ", s.lights * sizeof(shader::VslLight) >> 20,
+         " MiB, over this device's storage-buffer limit of ", range >> 20, " MiB (at most ",
+         range / sizeof(shader::VslLight), " lights)");
+  const bool brute = s.cols <= 0 || std::uint64_t(s.cols) >= s.lights;
+  check_host_memory(s.lights, brute ? 0 : std::uint64_t(s.rows));
   const auto t = Clock::now();
   const std::vector<shader::VslLight> lights = make_virtual_lights(scene, s);
   const double t_lights = since(t);
