@@ -20,7 +20,8 @@ if(VSL_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(VSL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Undefined behaviour aborts (no recovery), so a test cannot pass over it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -11,8 +11,11 @@ target_compile_definitions(vsl_tests PRIVATE
   VSL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(vsl_tests vsl)
 
-# Every test runs under the Khronos validation layer; the context counts its
-# messages and the tests fail on any.
+# Every test runs under the Khronos validation layer, synchronization
+# validation included; the context counts its messages and the tests fail on
+# any. (The sanitizer build uses core validation only, to keep CI short: the
+# main build has covered synchronization.)
+set(VSL_TEST_VALIDATION sync CACHE STRING "VSL_VALIDATION for the tests: 1 (core) or sync")
 gtest_discover_tests(vsl_tests
   DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "VSL_VALIDATION=1")
+  PROPERTIES ENVIRONMENT "VSL_VALIDATION=${VSL_TEST_VALIDATION}")

@@ -10,7 +10,7 @@ packages=(
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libopenexr-dev
   libembree-dev libnanoflann-dev libtbb-dev
   libglfw3-dev libimgui-dev xvfb xauth
-  libgtest-dev
+  libgtest-dev libbenchmark-dev clang libclang-rt-14-dev
 )
 
 missing=()

@@ -156,10 +156,15 @@ def anisotropic():
 
 
 def degenerate():
+    g = Gltf()
+    degenerate_doc(g)
+    return g.finish()
+
+
+def degenerate_doc(g):
     """A lit floor with degenerate geometry for the extremes suite: a zero-area
     triangle, a collinear one, a 1e-20-sized one, and vertices whose normals are
     zero (the loader substitutes a unit normal)."""
-    g = Gltf()
     floor = [(-1, 0, -1), (1, 0, -1), (1, 0, 1), (-1, 0, 1)]
     lamp = [(-0.25, 1.5, -0.25), (-0.25, 1.5, 0.25), (0.25, 1.5, 0.25), (0.25, 1.5, -0.25)]
     bad = [(0, 0.5, 0)] * 3 + [(0, 0.4, 0), (0.1, 0.4, 0), (0.2, 0.4, 0)] + \
@@ -185,7 +190,7 @@ def degenerate():
     g.doc["nodes"] = [{"mesh": 0}, {"camera": 0, "translation": [0, 0.8, 2.2], "rotation": quat((1, 0, 0), -15)}]
     g.doc["scenes"] = [{"nodes": [0, 1]}]
     g.doc["scene"] = 0
-    return g.finish()
+    return g.doc
 
 
 def lights():
@@ -385,8 +390,26 @@ def malformed():
     return out
 
 
+def glb(g):
+    """The same document as a GLB: JSON chunk, then the buffer as the BIN chunk."""
+    doc = g.finish()
+    doc["buffers"] = [{"byteLength": len(g.blob)}]
+    text = json.dumps(doc, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    blob = g.blob + b"\0" * (-len(g.blob) % 4)
+    body = struct.pack("<II", len(text), 0x4E4F534A) + text + struct.pack("<II", len(blob), 0x004E4942) + blob
+    return struct.pack("<III", 0x46546C67, 2, 12 + len(body)) + body
+
+
 def main():
     os.makedirs(BAD, exist_ok=True)
+    # Binary seeds (also the fuzzer's): the triangle, and the lit degenerate scene.
+    for name, g in (("triangle.glb", triangle_doc()), ("degenerate.glb", None)):
+        if g is None:
+            g = Gltf()
+            doc = degenerate_doc(g)
+        with open(os.path.join(HERE, name), "wb") as f:
+            f.write(glb(g))
     write(os.path.join(HERE, "hierarchy.gltf"), hierarchy())
     write(os.path.join(HERE, "flat_normals.gltf"), flat_normals())
     write(os.path.join(HERE, "anisotropic.gltf"), anisotropic())

@@ -21,6 +21,19 @@ TEST(Glb, ValidLoads) {
   EXPECT_EQ(s.vertices[1].position, glm::vec3(1, 0, 0));
 }
 
+// The committed binary seeds (tests/data/make_gltf.py writes both forms):
+// the GLB loads to exactly what its .gltf twin loads to.
+TEST(Glb, CommittedSeedsMatchTheirGltfTwins) {
+  const Scene a = load_gltf(gltf_test::data_path("degenerate.glb"));
+  const Scene b = load_gltf(gltf_test::data_path("degenerate.gltf"));
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  ASSERT_EQ(a.indices, b.indices);
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) EXPECT_EQ(a.vertices[i].position, b.vertices[i].position);
+  EXPECT_EQ(a.materials.size(), b.materials.size());
+  EXPECT_EQ(a.cameras.size(), 1u);
+  EXPECT_EQ(load_gltf(gltf_test::data_path("triangle.glb")).triangle_count(), 1u);
+}
+
 TEST(Glb, UnpaddedChunksLoad) {  // the spec asks for padding; tinygltf insists, we do not
   const Bytes b = gltf_test::make_glb(gltf_test::triangle_glb_json(), gltf_test::triangle_bin(), false);
   ASSERT_NE(b.size() % 4, 0u);
