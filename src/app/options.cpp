@@ -143,7 +143,8 @@ std::string usage(const std::string& command) {
         "  --frames N           run N frames, then exit (default: until closed)\n"
         "  --screenshot FILE    write the accumulated image on exit (.exr, plus .png)\n"
         "  --camera-path FILE   play one action per frame: orbit DX DY (degrees),\n"
-        "                       pan DX DY, zoom STEPS, fly X Y Z, reset, resize W H, rest\n"
+        "                       pan DX DY, zoom STEPS, fly X Y Z, reset, resize W H, rest,\n"
+        "                       print (the view as a vsl render command)\n"
         "  --window-shot FILE   with --frames: PNG of the last frame's window, panel included\n"
         "  --stats FILE         frames, batches, preview and batch times, convergence as JSON\n";
   if (command == "bench")

@@ -29,7 +29,8 @@ std::vector<ScriptAction> read_script(const std::string& path) {
     else if (word == "reset") a.kind = K::Reset;
     else if (word == "resize") a.kind = K::Resize, want = 2;
     else if (word == "rest") a.kind = K::Rest;
-    else fail(path, ":", no, ": unknown action '", word, "' (orbit, pan, zoom, fly, reset, resize, rest)");
+    else if (word == "print") a.kind = K::Print;
+    else fail(path, ":", no, ": unknown action '", word, "' (orbit, pan, zoom, fly, reset, resize, rest, print)");
     for (int i = 0; i < want; ++i) {
       std::string tok;
       if (!(ss >> tok)) fail(path, ":", no, ": '", word, "' takes ", want, " number(s)");

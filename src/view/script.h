@@ -7,6 +7,7 @@
 //   reset           back to the scene's camera
 //   resize W H      the window's new size
 //   rest            nothing (the image refines)
+//   print           print the view as a `vsl render` command (the C key)
 #pragma once
 
 #include <string>
@@ -15,7 +16,7 @@
 namespace vsl {
 
 struct ScriptAction {
-  enum class Kind { Orbit, Pan, Zoom, Fly, Reset, Resize, Rest } kind = Kind::Rest;
+  enum class Kind { Orbit, Pan, Zoom, Fly, Reset, Resize, Rest, Print } kind = Kind::Rest;
   float v[3] = {0, 0, 0};
 };
 

@@ -160,7 +160,7 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
     std::vector<double> preview_times, batch_times;
     double last_x = 0.0, last_y = 0.0;
     glfwGetCursorPos(window.handle(), &last_x, &last_y);
-    bool restart = true, screenshot_now = false;
+    bool restart = true, screenshot_now = false, print_camera = false;
     int screenshots = 0;
     double dt = 0.0, accumulation_seconds = 0.0;
 
@@ -188,6 +188,7 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
           case K::Reset: control.reset(), moved = true; break;
           case K::Resize: window.resize(int(a.v[0]), int(a.v[1])); break;
           case K::Rest: break;
+          case K::Print: print_camera = true; break;
         }
       }
       double x = 0.0, y = 0.0;
@@ -217,9 +218,7 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
         if (glfwGetKey(w, GLFW_KEY_Q) == GLFW_PRESS) fly.y -= step;
         if (fly != glm::vec3(0.0f)) control.fly(fly), moved = true;
         if (keys.pressed(w, GLFW_KEY_R)) control.reset(), moved = true;
-        if (keys.pressed(w, GLFW_KEY_C))
-          std::printf("vsl render %s %s\n", cfg.scene_name.c_str(), camera_render_flags(control.camera()).c_str()),
-              std::fflush(stdout);
+        if (keys.pressed(w, GLFW_KEY_C)) print_camera = true;
         if (keys.pressed(w, GLFW_KEY_F12)) screenshot_now = true;
         if (keys.pressed(w, GLFW_KEY_ESCAPE)) window.request_close();
         if (keys.pressed(w, GLFW_KEY_F5)) {
@@ -233,6 +232,11 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
             std::fprintf(stderr, "vsl: %s\n", info.message.c_str());
           }
         }
+      }
+      if (print_camera) {
+        std::printf("vsl render %s %s\n", cfg.scene_name.c_str(), camera_render_flags(control.camera()).c_str());
+        std::fflush(stdout);
+        print_camera = false;
       }
       info.stats = &stats;
       info.batches = progressive.count();

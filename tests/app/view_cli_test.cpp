@@ -68,6 +68,27 @@ TEST(ViewCli, AccumulatedFramesApproachTheConvergedRender) {
   EXPECT_LT(err, 1.0);
 }
 
+TEST(ViewCli, PrintedCameraReproducesTheViewWithRender) {
+  ASSERT_TRUE(have_xvfb());
+  test::TempDir dir;
+  // Two moving frames (previews), then at rest: print, and one batch.
+  { std::ofstream(dir / "tour.txt") << "orbit 25 8\nzoom 2\nprint\n"; }
+  auto v = run_view(std::string(kSettings) + " --frames 3 --quiet --camera-path " + (dir / "tour.txt") +
+                    " --screenshot " + (dir / "view.exr"));
+  ASSERT_EQ(v.status, 0) << v.output;
+  const std::size_t at = v.output.find("vsl render cornell-glossy --look-at ");
+  ASSERT_NE(at, std::string::npos) << v.output;
+  const std::string line = v.output.substr(at, v.output.find('\n', at) - at);
+  const std::string flags = line.substr(std::string("vsl render cornell-glossy ").size());
+  auto r = run_vsl(std::string("render ") + kSettings + " " + flags + " --quiet -o " + (dir / "render.exr"));
+  ASSERT_EQ(r.status, 0) << line << "\n" << r.output;
+  const Metrics moved = compare_images(read_exr(dir / "view.exr"), read_exr(dir / "render.exr"));
+  EXPECT_LT(moved.relmse, 1e-5) << line;
+  // And the view did move: the scene camera's render differs.
+  ASSERT_EQ(run_vsl(std::string("render ") + kSettings + " --quiet -o " + (dir / "home.exr")).status, 0);
+  EXPECT_GT(compare_images(read_exr(dir / "home.exr"), read_exr(dir / "render.exr")).relmse, 1e-2);
+}
+
 TEST(ViewCli, ScriptedTourWithResizeIsValidationClean) {
   ASSERT_TRUE(have_xvfb());
   test::TempDir dir;

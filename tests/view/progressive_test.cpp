@@ -64,9 +64,10 @@ TEST(Progressive, RelativeErrorMatchesGaussianNoise) {
 TEST(Script, ReadsActionsAndNamesTheLineOfAnError) {
   test::TempDir dir;
   const std::string good = dir / "good.txt";
-  { std::ofstream(good) << "# a tour\norbit 10 -5\npan 0.1 0.2\nzoom 2\nfly 0 0 1  # forward\nreset\n\nresize 320 200\nrest\n"; }
+  { std::ofstream(good) << "# a tour\norbit 10 -5\npan 0.1 0.2\nzoom 2\nfly 0 0 1  # forward\nreset\n\nresize 320 200\nrest\nprint\n"; }
   const std::vector<ScriptAction> a = read_script(good);
-  ASSERT_EQ(a.size(), 7u);
+  ASSERT_EQ(a.size(), 8u);
+  EXPECT_EQ(a[7].kind, ScriptAction::Kind::Print);
   EXPECT_EQ(a[0].kind, ScriptAction::Kind::Orbit);
   EXPECT_FLOAT_EQ(a[0].v[1], -5.0f);
   EXPECT_EQ(a[3].kind, ScriptAction::Kind::Fly);
