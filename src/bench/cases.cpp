@@ -36,6 +36,26 @@ std::size_t budget_for(int per_batch, int shadow_res) {
 
 const char* method_label(Method m) { return method_name(m); }
 
+// Runs the state's iterations of render_lights, each timed by the GPU
+// timestamps of `stage`; returns the mean seconds per iteration (0 after an
+// error, which is reported through the state) and the last stats.
+double time_stage(State& st, Context& ctx, const Scene& scene, const RenderSettings& s,
+                  const std::vector<shader::VslLight>& lights, const char* stage, RenderStats* last = nullptr) {
+  double total = 0.0;
+  for (auto _ : st) {
+    RenderResult r = render_lights(ctx, scene, s, lights);
+    const double t = r.stats.time(stage);
+    if (!(t > 0.0)) {
+      st.SkipWithError((std::string("no GPU time for the ") + stage + " stage (timestamps unsupported?)").c_str());
+      return 0.0;
+    }
+    st.SetIterationTime(t);
+    total += t;
+    if (last) *last = std::move(r.stats);
+  }
+  return total / double(std::max<benchmark::IterationCount>(st.iterations(), 1));
+}
+
 struct ColumnCase {
   std::string name;
   PlaneMaterial material;
@@ -53,18 +73,7 @@ void add_column_case(Context& ctx, const BenchConfig& cfg, const ColumnCase& c) 
     s.vsl_samples = c.multiplier;
     s.shadow_memory = budget_for(c.per_batch, s.light_shadow_resolution);
     const ShadingWork work = shading_work(plane, lights, c.res, c.res, c.method, c.multiplier);
-    double total = 0.0;
-    for (auto _ : st) {
-      const RenderResult r = render_lights(ctx, plane, s, lights);
-      const double t = r.stats.time("columns");
-      if (!(t > 0.0)) {
-        st.SkipWithError("no GPU time for the columns stage (timestamps unsupported?)");
-        break;
-      }
-      st.SetIterationTime(t);
-      total += t;
-    }
-    const double per = total / double(std::max<benchmark::IterationCount>(st.iterations(), 1));
+    const double per = time_stage(st, ctx, plane, s, lights, "columns");
     const double ns_sample = per * 1e9 / double(std::max<std::uint64_t>(work.samples, 1));
     st.counters["pixels"] = double(c.res) * c.res;
     st.counters["lights"] = c.lights;
@@ -86,20 +95,9 @@ void add_shadow_case(Context& ctx, const BenchConfig& cfg, int res, int per_batc
     RenderSettings s = base_settings(8);  // shading a few pixels: the maps dominate
     s.light_shadow_resolution = res;
     s.shadow_memory = budget_for(per_batch, res);
-    double total = 0.0;
-    std::size_t maps = 0;
-    for (auto _ : st) {
-      const RenderResult r = render_lights(ctx, plane, s, lights);
-      const double t = r.stats.time("shadow_maps");
-      if (!(t > 0.0)) {
-        st.SkipWithError("no GPU time for the shadow-map stage");
-        break;
-      }
-      st.SetIterationTime(t);
-      total += t;
-      maps = r.stats.shadow_maps;
-    }
-    const double per = total / double(std::max<benchmark::IterationCount>(st.iterations(), 1));
+    RenderStats last;
+    const double per = time_stage(st, ctx, plane, s, lights, "shadow_maps", &last);
+    const std::size_t maps = last.shadow_maps;
     st.counters["shadow_maps"] = double(maps);
     st.counters["triangles"] = double(plane.triangle_count());
     st.counters["shadow_maps_per_second"] = per > 0.0 ? double(maps) / per : 0.0;
@@ -115,18 +113,7 @@ void add_rows_case(Context& ctx, const BenchConfig& cfg, int n_lights, int rows)
     RenderSettings s = base_settings(64);
     s.rows = rows;
     s.cols = 8;
-    double total = 0.0;
-    for (auto _ : st) {
-      const RenderResult r = render_lights(ctx, plane, s, lights);
-      const double t = r.stats.time("rows");
-      if (!(t > 0.0)) {
-        st.SkipWithError("no GPU time for the rows stage");
-        break;
-      }
-      st.SetIterationTime(t);
-      total += t;
-    }
-    const double per = total / double(std::max<benchmark::IterationCount>(st.iterations(), 1));
+    const double per = time_stage(st, ctx, plane, s, lights, "rows");
     st.counters["rows"] = rows;
     st.counters["lights"] = n_lights;
     st.counters["ns_per_entry"] = per * 1e9 / (double(rows) * n_lights);

@@ -5,8 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
-#include <optional>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -15,12 +13,11 @@
 #include "core/image.h"
 #include "gpu/check.h"
 #include "gpu/context.h"
-#include "host/path_tracer.h"
-#include "host/ray_scene.h"
-#include "render/many_light.h"
 #include "scene/camera.h"
 #include "view/camera_control.h"
+#include "view/frame_source.h"
 #include "view/gui.h"
+#include "view/input.h"
 #include "view/panel.h"
 #include "view/presenter.h"
 #include "view/progressive.h"
@@ -40,73 +37,6 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
-
-std::vector<std::uint8_t> to_display(const Image& img, float exposure) {
-  std::vector<std::uint8_t> out(std::size_t(img.width) * img.height * 4);
-  const float scale = std::exp2(exposure);
-  for (std::size_t i = 0; i < out.size() / 4; ++i) {
-    for (int c = 0; c < 3; ++c) out[4 * i + c] = to_srgb8(img.rgba[4 * i + c] * scale);
-    out[4 * i + 3] = 255;
-  }
-  return out;
-}
-
-// Edge-triggered keys: true once per press.
-struct Keys {
-  bool down[GLFW_KEY_LAST + 1] = {};
-  bool pressed(GLFWwindow* w, int key) {
-    const bool now = glfwGetKey(w, key) == GLFW_PRESS;
-    const bool edge = now && !down[key];
-    down[key] = now;
-    return edge;
-  }
-};
-
-// Writes FILE (.exr or .png) and its twin with the other extension.
-std::string write_screenshot(const std::string& path, const Image& img, float exposure) {
-  std::filesystem::path exr(path), png(path);
-  exr.replace_extension(".exr");
-  png.replace_extension(".png");
-  write_exr(exr.string(), img, {{"vsl:source", "vsl view"}});
-  write_png(png.string(), img, exposure);
-  return exr.string() + " and " + png.string();
-}
-
-class Renderer {
- public:
-  Renderer(Context& ctx, const std::function<Scene()>& load) : ctx_(ctx), load_(load) { reload(); }
-  void reload() {
-    Scene s = load_();  // throws before anything is replaced: a bad file keeps the old scene
-    rays_.reset();
-    scene_ = std::move(s);
-  }
-  const Scene& scene() const { return scene_; }
-  void set_camera(const Camera& c) {
-    if (scene_.cameras.empty()) scene_.cameras.push_back(c);
-    else scene_.cameras[0] = c;
-  }
-  Image render(const RenderSettings& s, RenderStats& stats) {
-    if (s.method != Method::Pt) {
-      RenderResult r = vsl::render(ctx_, scene_, s);
-      stats = r.stats;
-      return std::move(r.image);
-    }
-    if (!rays_) rays_ = std::make_unique<RayScene>(scene_);
-    PathTracerOptions po;
-    po.width = s.width, po.height = s.height, po.spp = 1, po.seed = s.seed, po.indirect_only = s.indirect_only;
-    const auto t0 = Clock::now();
-    PathTraceResult r = path_trace(scene_, *rays_, po);
-    stats = RenderStats{};
-    stats.host_seconds.push_back({"path_trace", seconds_since(t0)});
-    return std::move(r.image);
-  }
-
- private:
-  Context& ctx_;
-  std::function<Scene()> load_;
-  Scene scene_;
-  std::unique_ptr<RayScene> rays_;
-};
 
 }  // namespace
 
@@ -141,7 +71,7 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
   Context ctx(co);
   ViewerResult result;
   {
-    Renderer renderer(ctx, cfg.load);
+    FrameSource renderer(ctx, cfg.load);
     int fb_w = 0, fb_h = 0;
     window.framebuffer_size(fb_w, fb_h);
     Presenter presenter(ctx, std::max(fb_w, 1), std::max(fb_h, 1));
@@ -154,12 +84,10 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
     Progressive progressive;
     Image shown;
     RenderStats stats;
-    Keys keys;
+    Input input(window);
     PanelInfo info;
     info.device = ctx.device_name();
     std::vector<double> preview_times, batch_times;
-    double last_x = 0.0, last_y = 0.0;
-    glfwGetCursorPos(window.handle(), &last_x, &last_y);
     bool restart = true, screenshot_now = false, print_camera = false;
     int screenshots = 0;
     double dt = 0.0, accumulation_seconds = 0.0;
@@ -173,64 +101,20 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
         continue;
       }
       gui.begin_frame();
-      bool moved = false;
-      GLFWwindow* w = window.handle();
-      // Scripted actions come first, one per frame.
-      if (std::size_t(result.frames) < script.size()) {
-        const ScriptAction& a = script[std::size_t(result.frames)];
-        using K = ScriptAction::Kind;
-        constexpr float kDeg = float(M_PI / 180.0);
-        switch (a.kind) {
-          case K::Orbit: control.orbit(a.v[0] * kDeg, a.v[1] * kDeg), moved = true; break;
-          case K::Pan: control.pan(a.v[0], a.v[1]), moved = true; break;
-          case K::Zoom: control.zoom(a.v[0]), moved = true; break;
-          case K::Fly: control.fly({a.v[0], a.v[1], a.v[2]}), moved = true; break;
-          case K::Reset: control.reset(), moved = true; break;
-          case K::Resize: window.resize(int(a.v[0]), int(a.v[1])); break;
-          case K::Rest: break;
-          case K::Print: print_camera = true; break;
-        }
-      }
-      double x = 0.0, y = 0.0;
-      glfwGetCursorPos(w, &x, &y);
-      const float dx = float(x - last_x), dy = float(y - last_y);
-      last_x = x, last_y = y;
-      if (!gui.wants_mouse()) {
-        if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && (dx != 0.0f || dy != 0.0f))
-          control.orbit(-dx * 0.005f, dy * 0.005f), moved = true;
-        if ((glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
-             glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS) &&
-            (dx != 0.0f || dy != 0.0f))
-          control.pan(dx / float(fb_h), -dy / float(fb_h)), moved = true;
-        const float scroll = window.take_scroll();
-        if (scroll != 0.0f) control.zoom(scroll), moved = true;
-      } else {
-        window.take_scroll();
-      }
-      if (!gui.wants_keyboard()) {
-        const float step = control.scene_size() * 0.5f * float(std::clamp(dt, 0.01, 0.1));
-        glm::vec3 fly(0.0f);
-        if (glfwGetKey(w, GLFW_KEY_W) == GLFW_PRESS) fly.z += step;
-        if (glfwGetKey(w, GLFW_KEY_S) == GLFW_PRESS) fly.z -= step;
-        if (glfwGetKey(w, GLFW_KEY_D) == GLFW_PRESS) fly.x += step;
-        if (glfwGetKey(w, GLFW_KEY_A) == GLFW_PRESS) fly.x -= step;
-        if (glfwGetKey(w, GLFW_KEY_E) == GLFW_PRESS) fly.y += step;
-        if (glfwGetKey(w, GLFW_KEY_Q) == GLFW_PRESS) fly.y -= step;
-        if (fly != glm::vec3(0.0f)) control.fly(fly), moved = true;
-        if (keys.pressed(w, GLFW_KEY_R)) control.reset(), moved = true;
-        if (keys.pressed(w, GLFW_KEY_C)) print_camera = true;
-        if (keys.pressed(w, GLFW_KEY_F12)) screenshot_now = true;
-        if (keys.pressed(w, GLFW_KEY_ESCAPE)) window.request_close();
-        if (keys.pressed(w, GLFW_KEY_F5)) {
-          try {
-            renderer.reload();
-            control = CameraControl(active_camera(renderer.scene()), renderer.scene().bounds);
-            info.message = "reloaded " + cfg.scene_name;
-            restart = true;
-          } catch (const Error& e) {
-            info.message = std::string("reload failed, kept the old scene: ") + e.what();
-            std::fprintf(stderr, "vsl: %s\n", info.message.c_str());
-          }
+      const InputEvents ev =
+          input.update(control, script, result.frames, dt, gui.wants_mouse(), gui.wants_keyboard());
+      const bool moved = ev.moved;
+      if (ev.screenshot) screenshot_now = true;
+      if (ev.print) print_camera = true;
+      if (ev.reload) {
+        try {
+          renderer.reload();
+          control = CameraControl(active_camera(renderer.scene()), renderer.scene().bounds);
+          info.message = "reloaded " + cfg.scene_name;
+          restart = true;
+        } catch (const Error& e) {
+          info.message = std::string("reload failed, kept the old scene: ") + e.what();
+          std::fprintf(stderr, "vsl: %s\n", info.message.c_str());
         }
       }
       if (print_camera) {
