@@ -121,23 +121,33 @@ void add_rows_case(Context& ctx, const BenchConfig& cfg, int n_lights, int rows)
 }
 
 void add_host_cases(const BenchConfig& cfg) {
-  for (const std::uint32_t lights : cfg.quick ? std::vector<std::uint32_t>{10000} : std::vector<std::uint32_t>{10000, 100000}) {
-    const std::uint32_t rows = 300, clusters = 300;
+  // Clustering: the default (half sampling, half splitting), and pure
+  // splitting / pure sampling for comparison (full set only).
+  struct ClusterCase {
+    std::uint32_t lights;
+    float sampled;
+  };
+  const std::vector<ClusterCase> clusterings =
+      cfg.quick ? std::vector<ClusterCase>{{10000, 0.5f}}
+                : std::vector<ClusterCase>{{10000, 0.5f}, {100000, 0.5f}, {100000, 0.0f}, {100000, 1.0f}};
+  for (const ClusterCase cc : clusterings) {
+    const std::uint32_t lights = cc.lights, rows = 300, clusters = 300;
     const std::string name = "clustering/lights:" + std::to_string(lights) + "/rows:" + std::to_string(rows) +
-                             "/clusters:" + std::to_string(clusters);
-    benchmark::RegisterBenchmark(name.c_str(), [lights, rows, clusters](State& st) {
+                             "/clusters:" + std::to_string(clusters) + "/sampled:" + std::to_string(cc.sampled).substr(0, 3);
+    benchmark::RegisterBenchmark(name.c_str(), [cc, rows, clusters](State& st) {
       ReducedMatrix m;
       m.rows = rows;
-      m.cols = lights;
-      m.rgb.resize(std::size_t(rows) * lights);
+      m.cols = cc.lights;
+      m.rgb.resize(std::size_t(rows) * cc.lights);
       Pcg32 rng(3, 1);
       // Heavy-tailed columns, as real reduced matrices are.
       for (auto& v : m.rgb) v = glm::vec3(std::pow(rng.uniform(), 4.0f));
       ClusterOptions o;
       o.clusters = clusters;
+      o.sampled_fraction = cc.sampled;
       for (auto _ : st) benchmark::DoNotOptimize(cluster_lights(m, o));
-      st.counters["lights"] = lights;
-      st.counters["lights_per_second"] = benchmark::Counter(double(lights), benchmark::Counter::kIsIterationInvariantRate);
+      st.counters["lights"] = cc.lights;
+      st.counters["lights_per_second"] = benchmark::Counter(double(cc.lights), benchmark::Counter::kIsIterationInvariantRate);
     })->Unit(benchmark::kMillisecond)->Iterations(cfg.quick ? 1 : 5);
   }
   for (const std::uint64_t n : cfg.quick ? std::vector<std::uint64_t>{10000} : std::vector<std::uint64_t>{10000, 100000, 1000000}) {
