@@ -96,7 +96,8 @@ std::string usage(const std::string& command) {
     return
         "usage: vsl render [SCENE] [options]\n"
         "  Renders SCENE (a built-in name or a .gltf/.glb path; default cornell-glossy)\n"
-        "  headless with shadow-mapped direct light, and writes a linear EXR and a PNG.\n"
+        "  headless with the chosen method (VSLs by default), and writes a linear EXR\n"
+        "  and a PNG.\n"
         "\n"
         "  -o FILE              EXR output (default: <scene>.exr)\n"
         "  --png FILE           PNG output (default: the EXR path with .png)\n"

@@ -99,6 +99,8 @@ void add_shadow_case(Context& ctx, const BenchConfig& cfg, int res, int per_batc
     const double per = time_stage(st, ctx, plane, s, lights, "shadow_maps", &last);
     const std::size_t maps = last.shadow_maps;
     st.counters["shadow_maps"] = double(maps);
+    st.counters["lights"] = double(lights.size());
+    st.counters["pixels"] = double(maps) * res * res;  // texels rendered
     st.counters["triangles"] = double(plane.triangle_count());
     st.counters["shadow_maps_per_second"] = per > 0.0 ? double(maps) / per : 0.0;
     st.counters["ns_per_triangle_view"] = per * 1e9 / double(std::max<std::size_t>(maps * plane.triangle_count(), 1));
@@ -115,6 +117,7 @@ void add_rows_case(Context& ctx, const BenchConfig& cfg, int n_lights, int rows)
     s.cols = 8;
     const double per = time_stage(st, ctx, plane, s, lights, "rows");
     st.counters["rows"] = rows;
+    st.counters["pixels"] = rows;  // one sampled pixel per row
     st.counters["lights"] = n_lights;
     st.counters["ns_per_entry"] = per * 1e9 / (double(rows) * n_lights);
   })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(cfg.quick ? 1 : 3);
