@@ -10,17 +10,14 @@
 #include "render/many_light.h"
 #include "scene/builtin.h"
 #include "support/gpu.h"
+#include "support/image_stats.h"
 
 using namespace vsl;
 
 namespace {
 
-double mean_rgb(const Image& img) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < img.rgba.size(); ++i)
-    if (i % 4 != 3) s += img.rgba[i];
-  return s / (3.0 * img.width * img.height);
-}
+using vsl::test::mean_rgb;
+
 
 }  // namespace
 

@@ -18,9 +18,12 @@
 #include "scene/camera.h"
 #include "scene/gltf_loader.h"
 #include "support/gpu.h"
+#include "support/image_stats.h"
 
 namespace vsl {
 namespace {
+
+using vsl::test::mean_luminance;
 
 RenderSettings small(Method m, int w = 40, int h = 40) {
   RenderSettings s;
@@ -86,12 +89,6 @@ Scene brighter(Scene s, float k) {
   return s;
 }
 
-double mean_luminance(const Image& img) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < img.rgba.size(); i += 4)
-    sum += 0.2126 * img.rgba[i] + 0.7152 * img.rgba[i + 1] + 0.0722 * img.rgba[i + 2];
-  return sum / double(img.rgba.size() / 4);
-}
 
 Image scaled_image(Image img, double k) {
   for (float& v : img.rgba) v = float(v * k);

@@ -14,11 +14,14 @@
 #include "shared/vsl.h"
 #include "shared/vsl_cases.h"
 #include "support/gpu.h"
+#include "support/image_stats.h"
 #include "support/scene_builder.h"
 
 using namespace vsl;
 
 namespace {
+
+using vsl::test::mean_luminance;
 
 // A glossy plane z = 0, seen from above at an angle.
 Scene plane_scene() {
@@ -64,13 +67,6 @@ RenderSettings small(int w, int h) {
   return s;
 }
 
-double mean_luminance(const Image& img) {
-  double sum = 0.0;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x)
-      sum += 0.2126 * img.at(x, y)[0] + 0.7152 * img.at(x, y)[1] + 0.0722 * img.at(x, y)[2];
-  return sum / (double(img.width) * img.height);
-}
 
 double mse(const Image& a, const Image& b) {
   double s = 0.0;

@@ -13,24 +13,16 @@
 #include "render/renderer.h"
 #include "scene/builtin.h"
 #include "support/gpu.h"
+#include "support/image_stats.h"
 
 using namespace vsl;
 
 namespace {
 
-double mean_rgb(const Image& img) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < img.rgba.size(); ++i)
-    if (i % 4 != 3) s += img.rgba[i];
-  return s / (3.0 * img.width * img.height);
-}
+using vsl::test::mean_rgb;
+using vsl::test::max_rgb;
 
-float max_rgb(const Image& img) {
-  float m = 0.0f;
-  for (std::size_t i = 0; i < img.rgba.size(); ++i)
-    if (i % 4 != 3) m = std::max(m, img.rgba[i]);
-  return m;
-}
+
 
 bool shipped(const char* name) {
   return std::filesystem::exists(std::filesystem::path(VSL_ASSET_DIR) / (std::string(name) + ".gltf"));
