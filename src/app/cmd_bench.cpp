@@ -11,11 +11,7 @@ int cmd_bench(const Options& o) {
   b.filter = o.filter;
   b.repetitions = o.repetitions;
   b.list = o.list;
-  b.device = o.device;
-  ContextOptions env;
-  apply_validation_env(env);
-  b.validation = o.validate || env.validation;
-  b.sync_validation = env.sync_validation;
+  b.context = context_options(o);
   return validation_status(run_bench(b));
 }
 

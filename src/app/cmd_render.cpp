@@ -94,12 +94,7 @@ int cmd_render(const Options& o) {
   const bool cpu = o.render.method == Method::Pt;
   std::optional<Context> ctx;
   if (!cpu) {
-    ContextOptions co;
-    co.device = o.device;
-    co.validation = o.validate;
-    co.quiet = o.render.quiet;
-    apply_validation_env(co);
-    ctx.emplace(co);
+    ctx.emplace(context_options(o));
   }
   const std::string device =
       cpu ? cat("CPU (Embree, ", std::thread::hardware_concurrency(), " threads)") : ctx->device_name();

@@ -25,11 +25,7 @@ int cmd_view(const Options& o) {
   c.screenshot = o.screenshot;
   c.camera_path = o.camera_path;
   c.window_shot = o.window_shot;
-  c.device = o.device;
-  ContextOptions env;
-  apply_validation_env(env);
-  c.validation = o.validate || env.validation;
-  c.sync_validation = env.sync_validation;
+  c.context = context_options(o);
   if (!o.stats.empty()) check_writable(o.stats);
   const ViewerResult r = run_viewer(c);
   if (!o.stats.empty()) {

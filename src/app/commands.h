@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/options.h"
+#include "gpu/context.h"
 #include "scene/scene.h"
 
 namespace vsl {
@@ -14,6 +15,10 @@ int cmd_devices(const Options& o);
 int cmd_lights(const Options& o);
 // Metrics of IMAGE against REFERENCE; 4 if a --fail-above limit is exceeded.
 int cmd_compare(const Options& o);
+
+// The Vulkan context every command asks for: --device, and validation from
+// --validate or VSL_VALIDATION (1, or sync).
+ContextOptions context_options(const Options& o);
 
 // --look-at / --fov replace the scene's first camera.
 void apply_camera_flags(const Options& o, Scene& scene);

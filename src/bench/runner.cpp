@@ -32,10 +32,7 @@ int run_bench(const BenchOptions& o) {
     const std::filesystem::path p(o.json);
     tmp = (p.parent_path() / ("." + p.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
   }
-  ContextOptions co;
-  co.device = o.device;
-  co.validation = o.validation;
-  co.sync_validation = o.sync_validation;
+  ContextOptions co = o.context;
   co.quiet = true;
   Context ctx(co);
 

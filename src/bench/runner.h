@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "gpu/context.h"
+
 namespace vsl {
 
 struct BenchOptions {
@@ -12,8 +14,7 @@ struct BenchOptions {
   std::string filter;  // a regex over case names ("" = all)
   int repetitions = 1;
   bool list = false;   // print the case names and exit
-  std::string device;
-  bool validation = false, sync_validation = false;
+  ContextOptions context;  // device and validation
 };
 
 // Returns the Vulkan context's validation-message count.

@@ -60,10 +60,7 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
   if (!cfg.screenshot.empty()) check_writable(cfg.screenshot);
   if (!cfg.window_shot.empty()) check_writable(cfg.window_shot);
   Window window(cfg.render.width, cfg.render.height, "vsl view: " + cfg.scene_name);
-  ContextOptions co;
-  co.device = cfg.device;
-  co.validation = cfg.validation;
-  co.sync_validation = cfg.sync_validation;
+  ContextOptions co = cfg.context;
   co.instance_extensions = Window::instance_extensions();
   co.device_extensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
   co.make_surface = [&](VkInstance inst) { return window.create_surface(inst); };

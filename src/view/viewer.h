@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gpu/context.h"
 #include "render/settings.h"
 #include "scene/scene.h"
 
@@ -21,8 +22,7 @@ struct ViewerConfig {
   std::string screenshot;               // written on exit when set
   std::string window_shot;              // PNG of the last frame's window, panel included (with frames)
   std::string camera_path;              // scripted actions, one per frame
-  std::string device;
-  bool validation = false, sync_validation = false;
+  ContextOptions context;  // device and validation; the viewer adds its window's needs
 };
 
 struct ViewerResult {
