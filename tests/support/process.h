@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace vsl::test {
 
@@ -19,10 +20,13 @@ inline RunResult run_vsl(const std::string& args, const std::string& env = "") {
   return run_command(env + (env.empty() ? "" : " ") + "'" VSL_BINARY "' " + args + " 2>&1");
 }
 
-// `vsl view ...` on a virtual X display (xvfb-run picks a free one).
+// `vsl view ...` on a virtual X display. xvfb-run -a takes the first free
+// display from -n on; starting each test process elsewhere keeps parallel
+// tests from racing for the same one.
 inline RunResult run_view(const std::string& args, const std::string& env = "") {
-  return run_command(env + (env.empty() ? "" : " ") + "xvfb-run -a -s '-screen 0 1024x768x24' '" VSL_BINARY "' view " +
-                     args + " 2>&1");
+  const std::string first = std::to_string(100 + ::getpid() % 800);
+  return run_command(env + (env.empty() ? "" : " ") + "xvfb-run -a -n " + first + " -s '-screen 0 1024x768x24' '" +
+                     VSL_BINARY "' view " + args + " 2>&1");
 }
 
 inline RunResult run_command(const std::string& cmd) {
