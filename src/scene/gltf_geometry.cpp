@@ -213,7 +213,23 @@ void append_primitive(const Ctx& ctx, const LocalPrimitive& prim, const glm::dma
     for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = std::uint32_t(i);
   } else {
     verts.reserve(prim.positions.size());
-    for (std::size_t i = 0; i < prim.positions.size(); ++i) verts.push_back(make(std::uint32_t(i)));
+    std::vector<std::uint32_t> unnormalled;  // vertices whose given normal is zero
+    for (std::size_t i = 0; i < prim.positions.size(); ++i) {
+      verts.push_back(make(std::uint32_t(i)));
+      const float len = glm::length(cof * prim.normals[i]);
+      if (!(len > 1e-20f) || !std::isfinite(len)) unnormalled.push_back(std::uint32_t(i));
+    }
+    // They take the area-weighted normal of their triangles (front side,
+    // counter-clockwise), as if the file had none; +Z only if those have no area.
+    if (!unnormalled.empty()) {
+      std::vector<glm::vec3> sum(verts.size(), glm::vec3(0.0f));
+      for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+        const glm::vec3 &a = verts[idx[t]].position, &b = verts[idx[t + 1]].position, &c = verts[idx[t + 2]].position;
+        const glm::vec3 n = glm::cross(b - a, c - a);
+        for (int k = 0; k < 3; ++k) sum[idx[t + std::size_t(k)]] += n;
+      }
+      for (std::uint32_t i : unnormalled) verts[i].normal = safe_normalize(sum[i], glm::vec3(0.0f, 0.0f, 1.0f));
+    }
   }
 
   if (!prim.tangents.empty()) {

@@ -75,6 +75,20 @@ TEST(GltfLoader, MissingNormalsGiveFlatUnitNormals) {
   expect_frames(s);  // the file's TANGENT (0,1,0) is ignored without NORMAL
 }
 
+TEST(GltfLoader, ZeroNormalsTakeTheirTrianglesNormal) {
+  // degenerate.gltf: the floor and lamp have normals; the shards' are all
+  // zero. The last shard has area: its corners take its face normal; the
+  // zero-area and collinear ones can only fall back to +Z.
+  const Scene s = load("degenerate.gltf");
+  const std::uint32_t shards = 4;  // floor 2 + lamp 2 triangles before them
+  for (int k = 0; k < 3; ++k) {
+    expect_vec(s.vertices[s.indices[3 * (shards + 3) + k]].normal, face_normal(s, shards + 3), "shard with area");
+    expect_vec(s.vertices[s.indices[3 * shards + k]].normal, {0, 0, 1}, "zero-area shard");
+  }
+  expect_vec(s.vertices[s.indices[0]].normal, {0, 1, 0}, "given normals are kept");
+  expect_frames(s);
+}
+
 TEST(GltfLoader, AnisotropicMaterialGetsTangentsFromUVs) {
   const Scene s = load("anisotropic.gltf");
   ASSERT_EQ(s.materials.size(), 1u);
