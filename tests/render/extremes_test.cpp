@@ -6,6 +6,7 @@
 // surfaces, grazing views and a camera inside geometry, degenerate triangles
 // and zero normals, one light and a million, 1x1 and 8192-wide images.
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -45,6 +46,8 @@ class Extremes : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { ctx_ = test::make_test_context().release(); }
   static void TearDownTestSuite() {
+    // The README's robustness table quotes this line.
+    std::printf("Extremes: %d renders, %zu non-finite values\n", renders_, nonfinite_);
     delete ctx_;
     ctx_ = nullptr;
   }
@@ -63,14 +66,21 @@ class Extremes : public ::testing::Test {
       EXPECT_FALSE(r.stats.nonfinite.empty());
       for (const auto& [stage, n] : r.stats.nonfinite) EXPECT_EQ(n, 0u) << "stage " << stage;
     }
+    ++renders_;
+    nonfinite_ += r.image.count_nonfinite();
+    for (const auto& [stage, n] : r.stats.nonfinite) nonfinite_ += n;
     EXPECT_EQ(r.image.count_nonfinite(), 0u) << method_name(s.method);
     EXPECT_EQ(r.image.width, s.width);
     EXPECT_EQ(r.image.height, s.height);
     return r.image;
   }
   static Context* ctx_;
+  static int renders_;
+  static std::size_t nonfinite_;
 };
 Context* Extremes::ctx_ = nullptr;
+int Extremes::renders_ = 0;
+std::size_t Extremes::nonfinite_ = 0;
 
 const Method kAll[] = {Method::Vsl, Method::VplClamped, Method::Direct, Method::Pt};
 
