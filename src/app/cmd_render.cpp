@@ -17,6 +17,7 @@
 #include "host/path_tracer.h"
 #include "host/ray_scene.h"
 #include "render/many_light.h"
+#include "render/path_tracer_settings.h"
 #include "scene/builtin.h"
 #include "vsl_version.h"
 
@@ -44,14 +45,7 @@ extern "C" void on_interrupt(int) { g_interrupted.store(true); }
 PathTraceResult run_path_tracer(const Options& o, const Scene& scene, const Metadata& meta) {
   const RayScene rays(scene);
   const RenderSettings& rs = o.render;
-  PathTracerOptions po;
-  po.width = rs.width;
-  po.height = rs.height;
-  po.spp = rs.spp;
-  po.seed = rs.seed;
-  po.indirect_only = rs.indirect_only;
-  po.time_limit = rs.time_limit;
-  po.checkpoint = rs.checkpoint;
+  PathTracerOptions po = path_tracer_options(rs);
   po.stop = &g_interrupted;
   Progress progress("render: pass", rs.spp, rs.quiet);
   po.on_progress = [&](int passes, int) { progress.update(passes); };

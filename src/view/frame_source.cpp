@@ -6,6 +6,7 @@
 
 #include "host/path_tracer.h"
 #include "render/many_light.h"
+#include "render/path_tracer_settings.h"
 
 namespace vsl {
 
@@ -29,8 +30,9 @@ Image FrameSource::render(const RenderSettings& s, RenderStats& stats) {
     return std::move(r.image);
   }
   if (!rays_) rays_ = std::make_unique<RayScene>(scene_);
-  PathTracerOptions po;
-  po.width = s.width, po.height = s.height, po.spp = 1, po.seed = s.seed, po.indirect_only = s.indirect_only;
+  PathTracerOptions po = path_tracer_options(s);
+  po.spp = 1;  // one pass per frame: the mean over frames is the refinement
+  po.time_limit = 0.0, po.checkpoint = 0;
   PathTraceResult r = path_trace(scene_, *rays_, po);
   stats = RenderStats{};
   stats.host_seconds.push_back({"path_trace", r.seconds});

@@ -13,6 +13,7 @@ double luminance(double r, double g, double b) { return 0.2126 * r + 0.7152 * g 
 
 void Progressive::reset(int width, int height) {
   w_ = width, h_ = height, n_ = 0;
+  error_ = -1.0;
   sum_.assign(std::size_t(width) * height * 3, 0.0);
   lum_sq_.assign(std::size_t(width) * height, 0.0);
 }
@@ -27,6 +28,7 @@ void Progressive::add(const Image& img) {
     lum_sq_[i] += y * y;
   }
   ++n_;
+  error_ = estimate();
 }
 
 Image Progressive::mean() const {
@@ -39,7 +41,7 @@ Image Progressive::mean() const {
   return out;
 }
 
-double Progressive::relative_error() const {
+double Progressive::estimate() const {
   if (n_ < 4) return -1.0;  // fewer samples say little about heavy-tailed noise
   // The median over pixels: a typical pixel's error, not the rare column
   // spike's (whose variance estimate jumps as it arrives). The floor keeps

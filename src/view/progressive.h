@@ -17,10 +17,13 @@ class Progressive {
   bool matches(int width, int height) const { return width == w_ && height == h_; }
   Image mean() const;
   // Relative standard error of the mean; needs four or more images (else -1).
-  double relative_error() const;
+  // Computed once per add(): the panel asks every frame.
+  double relative_error() const { return error_; }
 
  private:
+  double estimate() const;
   int w_ = 0, h_ = 0, n_ = 0;
+  double error_ = -1.0;
   std::vector<double> sum_;     // RGB per pixel
   std::vector<double> lum_sq_;  // luminance squared, per pixel
 };

@@ -15,6 +15,7 @@
 #include "host/path_tracer.h"
 #include "host/ray_scene.h"
 #include "render/many_light.h"
+#include "render/path_tracer_settings.h"
 #include "scene/builtin.h"
 #include "scene/camera.h"
 #include "scene/gltf_loader.h"
@@ -58,9 +59,7 @@ class Extremes : public ::testing::Test {
     RenderResult r;
     if (s.method == Method::Pt) {
       const RayScene rays(scene);
-      PathTracerOptions o;
-      o.width = s.width, o.height = s.height, o.spp = s.spp, o.seed = s.seed;
-      r.image = path_trace(scene, rays, o).image;
+      r.image = path_trace(scene, rays, path_tracer_options(s)).image;
     } else {
       r = render(*ctx_, scene, s);
       EXPECT_FALSE(r.stats.nonfinite.empty());

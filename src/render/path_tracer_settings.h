@@ -1,0 +1,23 @@
+// The path tracer's options from the render settings every command parses
+// (--res, --spp, --seed, --indirect-only, --time-limit, --checkpoint), so
+// render, view and the tests map them one way.
+#pragma once
+
+#include "host/path_tracer.h"
+#include "render/settings.h"
+
+namespace vsl {
+
+inline PathTracerOptions path_tracer_options(const RenderSettings& s) {
+  PathTracerOptions o;
+  o.width = s.width;
+  o.height = s.height;
+  o.spp = s.spp;
+  o.seed = s.seed;
+  o.indirect_only = s.indirect_only;
+  o.time_limit = s.time_limit;
+  o.checkpoint = s.checkpoint;
+  return o;
+}
+
+}  // namespace vsl
