@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
           RadiusOptions ro;
           ro.k = k;
           ro.scale = sc;
-          assign_radii(lights, scene, ro);
+          assign_indirect_radii(lights, scene, ro);
           const auto pk = packed(lights, scene);
           GatherOptions g;
           g.method = GatherMethod::Vsl;

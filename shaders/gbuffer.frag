@@ -27,8 +27,8 @@ layout(location = GBUF_TANGENT) out vec4 o_tangent;
 void main() {
   GpuMaterial m = materials[pc.material];
   bool double_sided = m.emission.w > 0.5;
-  // glTF: back faces of single-sided materials are not rendered.
-  if (!double_sided && !gl_FrontFacing) discard;
+  // Every surface reflects on both faces, as in the ray paths (README,
+  // conventions); doubleSided only lets an emitter's back face emit.
 
   vec3 ng = normalize(cross(dFdx(v_position), dFdy(v_position)));
   // Orient the geometric normal to the side the camera sees.
@@ -49,6 +49,8 @@ void main() {
   o_normal = vec4(ns, m.params.y);
   o_base = vec4(base.rgb, m.params.x);
   o_emission = vec4((gl_FrontFacing || double_sided) ? m.emission.rgb : vec3(0.0), float(pc.material));
-  o_geometric = vec4(ng, m.params.z);
-  o_tangent = vec4(v_tangent.xyz, m.params.w);
+  // The material's anisotropy comes from the material table (read_receiver);
+  // w keeps the vertex's bitangent sign, as the ray paths do.
+  o_geometric = vec4(ng, 0.0);
+  o_tangent = vec4(v_tangent.xyz, v_tangent.w < 0.0 ? -1.0 : 1.0);
 }

@@ -33,9 +33,9 @@ bool read_receiver(ivec2 p, vec3 camera, out Receiver r, out vec3 ng) {
   GpuMaterial m = materials[uint(imageLoad(g_emission, p).w)];
   ng = ga.xyz;
   r.w_o = normalize(camera - pos.xyz);
-  float anisotropy = HAS_ANISOTROPY ? ga.w : 0.0;
+  float anisotropy = HAS_ANISOTROPY ? m.params.z : 0.0;
   r.brdf = make_brdf_params(bm.rgb, bm.w, nr.w, anisotropy, m.extra.x, m.specular.w, m.specular.xyz);
-  r.frame = make_frame(nr.xyz, tr.xyz, 1.0, HAS_ANISOTROPY ? tr.w : 0.0);
+  r.frame = make_frame(nr.xyz, tr.xyz, tr.w, HAS_ANISOTROPY ? m.params.w : 0.0);
   return true;
 }
 

@@ -26,6 +26,7 @@ int cmd_lights(const Options& o) {
   check_host_memory(o.lights, 0);
   lo.target_lights = o.lights;
   lo.seed = o.render.seed;
+  lo.max_depth = light_tracer_depth(o.render.max_depth);
   LightSet set = trace_lights(rays, scene, lo);
   const auto t1 = std::chrono::steady_clock::now();
   RadiusOptions ro;
@@ -33,7 +34,7 @@ int cmd_lights(const Options& o) {
   ro.scale = o.radius_scale;
   ro.constant = o.radius_constant > 0.0f;
   if (ro.constant) ro.constant_fraction = o.radius_constant;
-  const RadiusStats rs = assign_radii(set.lights, scene, ro);
+  const RadiusStats rs = assign_indirect_radii(set.lights, scene, ro);
   const auto t2 = std::chrono::steady_clock::now();
   const double trace_s = std::chrono::duration<double>(t1 - t0).count();
   const double radius_s = std::chrono::duration<double>(t2 - t1).count();
@@ -59,7 +60,7 @@ int cmd_lights(const Options& o) {
     std::printf("\n");
     prev = b.power;
   }
-  std::printf("radius  min %.4g  median %.4g  max %.4g (%s)\n", rs.min, rs.median, rs.max,
+  std::printf("radius (indirect lights)  min %.4g  median %.4g  max %.4g (%s)\n", rs.min, rs.median, rs.max,
               ro.constant ? "constant" : "k-nearest");
 
   if (!o.json.empty()) {

@@ -113,6 +113,8 @@ std::string usage(const std::string& command) {
         "  --vsl-samples M      multiplier of the VSL sample count (default 1)\n"
         "  --clamp X            vpl-clamped: largest RGB contribution per light (default 0.01)\n"
         "  --indirect-only      leave out the direct light (bounce-0 lights)\n"
+        "  --max-depth D        longest light path, in scattering events: 1 = direct\n"
+        "                       light only (pbrt's maxdepth; default 32, every method)\n"
         "  --spp N              jittered samples per pixel (default 1; pt: passes)\n"
         "  --time-limit T       pt: stop after T seconds (at a whole pass)\n"
         "  --checkpoint K       pt: write the outputs every K passes\n"
@@ -173,6 +175,8 @@ std::string usage(const std::string& command) {
         "  --radius-k K         radius from the K-th nearest light (default 10)\n"
         "  --radius-scale S     radius = S * that distance (default 2)\n"
         "  --radius-constant F  constant radius F * scene bounding radius instead\n"
+        "  --max-depth D        longest light path in scattering events (default 32):\n"
+        "                       records up to bounce D - 1\n"
         "  --json FILE          write the summary as JSON\n"
         "  --quiet              no progress on stderr\n";
   if (command == "compare")
@@ -249,6 +253,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--vsl-samples") r.vsl_samples = parse_float(a, value(), 1e-3, 64.0);
     else if (a == "--clamp") r.clamp = parse_float(a, value(), 1e-12, 1e12);
     else if (a == "--indirect-only") r.indirect_only = true;
+    else if (a == "--max-depth") r.max_depth = int(parse_int(a, value(), 1, 1024));
     else if (a == "--time-limit") r.time_limit = parse_float(a, value(), 1e-3, 1e7);
     else if (a == "--checkpoint") r.checkpoint = int(parse_int(a, value(), 1, 1 << 24));
     else if (a == "--exposure") o.exposure = parse_float(a, value(), -64.0, 64.0);

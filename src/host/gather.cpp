@@ -20,8 +20,7 @@ bool light_visible(const RayScene& rays, glm::vec3 x, glm::vec3 ng, const shader
     return !rays.occluded(offset_ray_origin(x, ng, scene_magnitude), w, 1e30f);
   }
   const glm::vec3 p(L.p_radius);
-  glm::vec3 to = p - x;
-  const float side = glm::dot(to, ng);
+  const float side = glm::dot(p - x, ng);
   const glm::vec3 o = offset_ray_origin(x, side >= 0.0f ? ng : -ng, scene_magnitude);
   // Surface and area lights sit on geometry: lift them off it, toward x.
   glm::vec3 q = p;
@@ -29,10 +28,7 @@ bool light_visible(const RayScene& rays, glm::vec3 x, glm::vec3 ng, const shader
     const glm::vec3 n(L.n_kind);
     q = offset_ray_origin(p, glm::dot(n, o - p) >= 0.0f ? n : -n, scene_magnitude);
   }
-  to = q - o;
-  const float d = glm::length(to);
-  if (!(d > 0.0f)) return true;
-  return !rays.occluded(o, to / d, d);
+  return !rays.segment_occluded(o, q);
 }
 
 glm::dvec3 gather(const RayScene& rays, const std::vector<shader::VslLight>& lights,

@@ -35,7 +35,7 @@ namespace vsl {
 struct LightTraceOptions {
   std::uint64_t target_lights = 10000;  // stop after the first path that reaches it
   std::uint64_t seed = 1;
-  int max_depth = 8;  // bounces after leaving the source
+  int max_depth = 31;  // bounces after leaving the source (light_tracer_depth(32))
   int threads = 0;    // 0 = all cores; the output does not depend on it
 };
 
@@ -49,6 +49,11 @@ struct LightSet {
 // records (and their order) are the same for every thread count. Throws
 // vsl::Error for a negative max_depth. No emitting source: no lights.
 LightSet trace_lights(const RayScene& rays, const Scene& scene, const LightTraceOptions& options);
+
+// The light tracer's bounce limit for a longest path of `max_depth`
+// scattering events (pbrt's maxdepth, as the path tracer counts): a bounce-b
+// record reaches the eye after b + 1 of them.
+inline int light_tracer_depth(int max_depth) { return max_depth - 1; }
 
 // A perfect mirror hosts no virtual light (its BRDF is a delta).
 inline bool is_perfect_mirror(const Material& m) { return m.metallic >= 1.0f && m.roughness <= 0.02f; }

@@ -80,7 +80,9 @@ glm::vec3 next_event(const Scene& s, const RayScene& rays, const Lights& L, cons
   if (!(src.probability > 0.0)) return glm::vec3(0.0f);
   const float p_src = float(src.probability);
   glm::vec3 wi, radiance;
-  float dist = 1e30f, pdf_light = 0.0f;
+  glm::vec3 target(0.0f);  // where the shadow ray ends; none for a directional light
+  bool finite_target = true;
+  float pdf_light = 0.0f;
   bool delta = true;
   switch (src.type) {
     case LightSource::Type::Triangle: {
@@ -91,8 +93,7 @@ glm::vec3 next_event(const Scene& s, const RayScene& rays, const Lights& L, cons
       glm::vec3 d = p - x;
       const float d2 = glm::dot(d, d);
       if (!(d2 > 0.0f) || !(area > 0.0f)) return glm::vec3(0.0f);
-      dist = std::sqrt(d2);
-      wi = d / dist;
+      wi = d / std::sqrt(d2);
       const Material& m = s.materials[std::size_t(et.material)];
       float cos_l = -glm::dot(nl, wi);
       if (m.double_sided) cos_l = std::abs(cos_l);
@@ -100,7 +101,8 @@ glm::vec3 next_event(const Scene& s, const RayScene& rays, const Lights& L, cons
       pdf_light = p_src / area * d2 / cos_l;
       radiance = m.emission / pdf_light;
       delta = false;
-      dist *= 0.9999f;  // stop short of the emitter itself
+      // The shadow ray ends just off the emitter, on x's side of it.
+      target = offset_ray_origin(p, glm::dot(nl, x - p) >= 0.0f ? nl : -nl, L.magnitude);
       break;
     }
     case LightSource::Type::Point:
@@ -109,8 +111,8 @@ glm::vec3 next_event(const Scene& s, const RayScene& rays, const Lights& L, cons
       glm::vec3 d = pl.position - x;
       const float d2 = glm::dot(d, d);
       if (!(d2 > 0.0f)) return glm::vec3(0.0f);
-      dist = std::sqrt(d2);
-      wi = d / dist;
+      wi = d / std::sqrt(d2);
+      target = pl.position;
       float att = 1.0f;
       if (src.type == LightSource::Type::Spot) {
         const float ci = std::cos(pl.inner_cone), co = std::cos(pl.outer_cone);
@@ -124,6 +126,7 @@ glm::vec3 next_event(const Scene& s, const RayScene& rays, const Lights& L, cons
       const PunctualLight& pl = s.lights[std::size_t(src.index)];
       wi = -glm::normalize(pl.direction);
       radiance = pl.color * pl.intensity / p_src;
+      finite_target = false;
       break;
     }
   }
@@ -132,7 +135,8 @@ glm::vec3 next_event(const Scene& s, const RayScene& rays, const Lights& L, cons
   const glm::vec3 f = shader::brdf_eval(bp, fr, w_o, wi);
   if (f.x <= 0.0f && f.y <= 0.0f && f.z <= 0.0f) return glm::vec3(0.0f);
   ++rays_cast;
-  if (rays.occluded(offset_ray_origin(x, ng, L.magnitude), wi, dist)) return glm::vec3(0.0f);
+  const glm::vec3 o = offset_ray_origin(x, ng, L.magnitude);
+  if (finite_target ? rays.segment_occluded(o, target) : rays.occluded(o, wi, 1e30f)) return glm::vec3(0.0f);
   const float w = delta ? 1.0f : power_heuristic(pdf_light, shader::brdf_pdf(bp, fr, w_o, wi));
   return w * radiance * f * cos_x;
 }

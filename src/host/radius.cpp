@@ -48,11 +48,11 @@ std::uint64_t morton3(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
   return spread(x) | spread(y) << 1 | spread(z) << 2;
 }
 
-float constant_radius(const std::vector<VirtualLight>& lights, const Scene& scene, float fraction) {
+float constant_radius(const std::vector<glm::vec3>& points, const Scene& scene, float fraction) {
   float R = scene.bounds.radius();
   if (!(R > 0.0f) || !std::isfinite(R)) {
     Bounds b;
-    for (const VirtualLight& l : lights) b.extend(l.p);
+    for (const glm::vec3& p : points) b.extend(p);
     R = b.radius();
   }
   if (!(R > 0.0f) || !std::isfinite(R)) R = 1.0f;
@@ -60,78 +60,50 @@ float constant_radius(const std::vector<VirtualLight>& lights, const Scene& scen
   return r > 0.0f && std::isfinite(r) ? r : R;
 }
 
-}  // namespace
-
-RadiusStats radius_stats(const std::vector<VirtualLight>& lights) {
-  RadiusStats s;
-  if (lights.empty()) return s;
-  std::vector<float> r(lights.size());
-  for (std::size_t i = 0; i < lights.size(); ++i) r[i] = lights[i].radius;
-  s.min = *std::min_element(r.begin(), r.end());
-  s.max = *std::max_element(r.begin(), r.end());
-  const auto mid = r.begin() + std::ptrdiff_t(r.size() / 2);
-  std::nth_element(r.begin(), mid, r.end());
-  s.median = *mid;
-  return s;
-}
-
-RadiusStats assign_radii(std::vector<VirtualLight>& lights, const Scene& scene,
-                         const RadiusOptions& options) {
-  if (options.k < 1) fail("radius: k = ", options.k, " must be at least 1");
-  if (!(options.scale > 0.0f) || !std::isfinite(options.scale))
-    fail("radius: scale ", options.scale, " must be positive");
-  for (std::size_t i = 0; i < lights.size(); ++i) {
-    const glm::vec3& p = lights[i].p;
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      fail("radius: light ", i, " has a non-finite position");
-  }
-  const float fallback = constant_radius(lights, scene, options.constant_fraction);
-  if (options.constant || lights.size() < 2) {  // a lone light has no neighbour
-    for (VirtualLight& l : lights) l.radius = fallback;
-    return radius_stats(lights);
-  }
+// The radius of every point among the others (the rules in radius.h).
+std::vector<float> radii_of(const std::vector<glm::vec3>& pos, const Scene& scene, const RadiusOptions& options) {
+  const float fallback = constant_radius(pos, scene, options.constant_fraction);
+  if (options.constant || pos.size() < 2)  // a lone light has no neighbour
+    return std::vector<float>(pos.size(), fallback);
 
   // Distinct positions with their multiplicities: coincident lights would
   // otherwise cost a query of the whole stack each. Sorted along a Morton
   // curve (ties by exact position), so that equal positions are adjacent and
   // consecutive queries touch nearby tree nodes.
   Bounds box;
-  for (const VirtualLight& l : lights) box.extend(l.p);
+  for (const glm::vec3& p : pos) box.extend(p);
   const glm::dvec3 lo(box.lo);
   const glm::dvec3 extent = glm::max(glm::dvec3(box.hi) - lo, glm::dvec3(1e-300));
   struct Key {
     std::uint64_t morton;
     std::uint32_t index;
   };
-  std::vector<Key> keys(lights.size());
-  tbb::parallel_for(std::size_t(0), lights.size(), [&](std::size_t i) {
-    const glm::dvec3 q = glm::clamp((glm::dvec3(lights[i].p) - lo) / extent, 0.0, 1.0) * 2097151.0;
+  std::vector<Key> keys(pos.size());
+  tbb::parallel_for(std::size_t(0), pos.size(), [&](std::size_t i) {
+    const glm::dvec3 q = glm::clamp((glm::dvec3(pos[i]) - lo) / extent, 0.0, 1.0) * 2097151.0;
     keys[i] = {morton3(std::uint32_t(q.x), std::uint32_t(q.y), std::uint32_t(q.z)), std::uint32_t(i)};
   });
   tbb::parallel_sort(keys.begin(), keys.end(), [&](const Key& a, const Key& b) {
     if (a.morton != b.morton) return a.morton < b.morton;
-    const glm::vec3& pa = lights[a.index].p;
-    const glm::vec3& pb = lights[b.index].p;
+    const glm::vec3& pa = pos[a.index];
+    const glm::vec3& pb = pos[b.index];
     if (less_xyz(pa, pb)) return true;
     if (less_xyz(pb, pa)) return false;
     return a.index < b.index;
   });
   std::vector<glm::vec3> points;
   std::vector<std::uint32_t> multiplicity;
-  std::vector<std::uint32_t> unique_of(lights.size());
+  std::vector<std::uint32_t> unique_of(pos.size());
   for (const Key& key : keys) {
     const std::uint32_t i = key.index;
-    if (points.empty() || !(points.back() == lights[i].p)) {
-      points.push_back(lights[i].p);
+    if (points.empty() || !(points.back() == pos[i])) {
+      points.push_back(pos[i]);
       multiplicity.push_back(0);
     }
     ++multiplicity.back();
     unique_of[i] = std::uint32_t(points.size() - 1);
   }
-  if (points.size() == 1) {
-    for (VirtualLight& l : lights) l.radius = fallback;
-    return radius_stats(lights);
-  }
+  if (points.size() == 1) return std::vector<float>(pos.size(), fallback);
 
   const Cloud cloud{points};
   Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
@@ -177,8 +149,62 @@ RadiusStats assign_radii(std::vector<VirtualLight>& lights, const Scene& scene,
       radius_of[u] = r > 0.0f && std::isfinite(r) ? r : fallback;
     }
   });
-  for (std::size_t i = 0; i < lights.size(); ++i) lights[i].radius = radius_of[unique_of[i]];
-  return radius_stats(lights);
+  std::vector<float> out(pos.size());
+  for (std::size_t i = 0; i < pos.size(); ++i) out[i] = radius_of[unique_of[i]];
+  return out;
+}
+
+RadiusStats stats_of(std::vector<float> r) {
+  RadiusStats s;
+  if (r.empty()) return s;
+  s.min = *std::min_element(r.begin(), r.end());
+  s.max = *std::max_element(r.begin(), r.end());
+  const auto mid = r.begin() + std::ptrdiff_t(r.size() / 2);
+  std::nth_element(r.begin(), mid, r.end());
+  s.median = *mid;
+  return s;
+}
+
+void check_options(const RadiusOptions& options) {
+  if (options.k < 1) fail("radius: k = ", options.k, " must be at least 1");
+  if (!(options.scale > 0.0f) || !std::isfinite(options.scale))
+    fail("radius: scale ", options.scale, " must be positive");
+}
+
+glm::vec3 checked_position(const VirtualLight& l, std::size_t i) {
+  if (!std::isfinite(l.p.x) || !std::isfinite(l.p.y) || !std::isfinite(l.p.z))
+    fail("radius: light ", i, " has a non-finite position");
+  return l.p;
+}
+
+}  // namespace
+
+RadiusStats radius_stats(const std::vector<VirtualLight>& lights) {
+  std::vector<float> r(lights.size());
+  for (std::size_t i = 0; i < lights.size(); ++i) r[i] = lights[i].radius;
+  return stats_of(std::move(r));
+}
+
+RadiusStats assign_radii(std::vector<VirtualLight>& lights, const Scene& scene,
+                         const RadiusOptions& options) {
+  check_options(options);
+  std::vector<glm::vec3> pos(lights.size());
+  for (std::size_t i = 0; i < lights.size(); ++i) pos[i] = checked_position(lights[i], i);
+  const std::vector<float> r = radii_of(pos, scene, options);
+  for (std::size_t i = 0; i < lights.size(); ++i) lights[i].radius = r[i];
+  return stats_of(r);
+}
+
+RadiusStats assign_indirect_radii(std::vector<VirtualLight>& lights, const Scene& scene,
+                                  const RadiusOptions& options) {
+  check_options(options);
+  std::vector<glm::vec3> pos;
+  for (std::size_t i = 0; i < lights.size(); ++i)
+    if (lights[i].bounce > 0) pos.push_back(checked_position(lights[i], i));
+  const std::vector<float> r = radii_of(pos, scene, options);
+  std::size_t k = 0;
+  for (VirtualLight& l : lights) l.radius = l.bounce > 0 ? r[k++] : 0.0f;
+  return stats_of(r);
 }
 
 }  // namespace vsl

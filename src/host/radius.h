@@ -39,6 +39,15 @@ struct RadiusStats {
 RadiusStats assign_radii(std::vector<VirtualLight>& lights, const Scene& scene,
                          const RadiusOptions& options);
 
+// The renderer's radii: the indirect lights (bounce >= 1) sized among
+// themselves by assign_radii's rules, and radius 0 for the bounce-0 records,
+// which sample the sources exactly (a VPL) and are not counted as anyone's
+// neighbours: a stack of emitter samples or point-light records would
+// otherwise shrink the spheres of the indirect lights near a source.
+// Returns the indirect lights' statistics.
+RadiusStats assign_indirect_radii(std::vector<VirtualLight>& lights, const Scene& scene,
+                                  const RadiusOptions& options);
+
 RadiusStats radius_stats(const std::vector<VirtualLight>& lights);
 
 }  // namespace vsl

@@ -149,6 +149,12 @@ bool RayScene::occluded(const glm::vec3& o, const glm::vec3& d, float tmax) cons
   return ray.tfar < 0.0f;  // Embree sets tfar = -inf on a hit
 }
 
+bool RayScene::segment_occluded(const glm::vec3& from, const glm::vec3& to) const {
+  const glm::vec3 d = to - from;
+  if (!(glm::dot(d, d) > 0.0f)) return false;
+  return occluded(from, d, 1.0f - 1e-4f);
+}
+
 int material_of_triangle(const Scene& scene, std::uint32_t triangle) {
   const std::uint64_t index = 3ull * triangle;
   auto holds = [&](const Primitive& p) {

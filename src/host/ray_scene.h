@@ -36,6 +36,13 @@ class RayScene {
   bool intersect(const glm::vec3& origin, const glm::vec3& dir, float tmax, Hit& hit) const;
   // Whether any triangle lies along the ray with 0 <= t <= tmax.
   bool occluded(const glm::vec3& origin, const glm::vec3& dir, float tmax) const;
+  // Whether anything lies between two points that are already offset off
+  // their surfaces (offset_ray_origin at both ends, pbrt's SpawnRayTo): the
+  // segment stops 1e-4 of its length short of `to`. Offsetting only the
+  // origin and aiming at the unmoved end hits the far surface itself at
+  // grazing angles (the offset along one normal shortens the path to the
+  // other surface by offset / cos).
+  bool segment_occluded(const glm::vec3& from, const glm::vec3& to) const;
 
   std::size_t triangle_count() const { return triangles_; }
 

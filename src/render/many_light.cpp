@@ -52,19 +52,17 @@ std::vector<shader::VslLight> make_virtual_lights(const Scene& scene, const Rend
   LightTraceOptions lo;
   lo.target_lights = s.lights;
   lo.seed = s.seed;
+  lo.max_depth = light_tracer_depth(s.max_depth);
   LightSet set = trace_lights(rays, scene, lo);
   RadiusOptions ro;
   ro.k = s.radius_k;
   ro.scale = s.radius_scale;
-  assign_radii(set.lights, scene, ro);
+  assign_indirect_radii(set.lights, scene, ro);
   std::vector<shader::VslLight> out;
   out.reserve(set.lights.size());
   for (const VirtualLight& vl : set.lights) {
     if (s.indirect_only && vl.bounce == 0) continue;
-    shader::VslLight L = pack_light(vl, scene);
-    // Bounce-0 records sample the sources exactly: no sphere around them.
-    if (vl.bounce == 0) L.p_radius.w = 0.0f;
-    out.push_back(L);
+    out.push_back(pack_light(vl, scene));  // bounce 0: radius 0, a VPL
   }
   return out;
 }

@@ -1,5 +1,6 @@
 // The path tracer's options from the render settings every command parses
-// (--res, --spp, --seed, --indirect-only, --time-limit, --checkpoint), so
+// (--res, --spp, --seed, --indirect-only, --max-depth, --time-limit,
+// --checkpoint), so
 // render, view and the tests map them one way.
 #pragma once
 
@@ -15,6 +16,7 @@ inline PathTracerOptions path_tracer_options(const RenderSettings& s) {
   o.spp = s.spp;
   o.seed = s.seed;
   o.indirect_only = s.indirect_only;
+  o.max_depth = s.max_depth;
   o.time_limit = s.time_limit;
   o.checkpoint = s.checkpoint;
   return o;

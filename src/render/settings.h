@@ -23,6 +23,11 @@ struct RenderSettings {
   float vsl_samples = 1.0f;      // multiplier of the VSL sample count
   float clamp = 0.01f;           // vpl-clamped: largest RGB channel per light
   bool indirect_only = false;    // drop the bounce-0 (direct) lights
+  // Longest light path in scattering events (pbrt's maxdepth), the same for
+  // every method: the path tracer gathers at its first max_depth vertices,
+  // the light tracer keeps records up to bounce max_depth - 1 (a bounce-b
+  // record lights the receiver by a path of b + 1 scattering events).
+  int max_depth = 32;
   int light_shadow_resolution = 256;  // shadow maps of virtual lights and rows
   std::uint64_t cluster_seed = 1;     // MRCS rows and representatives
   float mrcs_uniform_mix = 0.05f;     // defensive share of uniform picks per cluster

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <utility>
+#include <vector>
 
 #include "scene/scene.h"
 #include "support/scene_builder.h"
@@ -86,6 +87,46 @@ inline Scene lit_plane_scene(float albedo, float intensity, glm::vec3 light) {
   pl.intensity = intensity;
   s.lights.push_back(pl);
   s.cameras.push_back(look_at({0.3f, -1.0f, 2.5f}, glm::vec3(0.0f), {0, 0, 1}, 0.8f));
+  return s;
+}
+
+}  // namespace vsl::test
+
+namespace vsl::test {
+
+// A lamp close under a ceiling (issue 12): a 2 x 2 m single-sided Lambert
+// ceiling (albedo 0.7, specular 0) at y = 2 facing down, a 0.5 x 0.5 m
+// single-sided emitter 0.2 m below it facing up (radiance 40, black), and
+// optionally a 2 x 2 m floor like the ceiling at y = 0 facing up, which the
+// lamp lights only through the ceiling.
+struct LampScene {
+  static constexpr float kAlbedo = 0.7f;
+  static constexpr float kRadiance = 40.0f;
+  static constexpr float kCeiling = 2.0f;
+  static constexpr float kLamp = 1.8f;
+  static constexpr float kHalf = 0.25f;  // lamp half-size
+  // The lamp's corners, counter-clockwise seen from above (its front).
+  static std::vector<glm::dvec3> lamp() {
+    return {{-kHalf, kLamp, -kHalf}, {-kHalf, kLamp, kHalf}, {kHalf, kLamp, kHalf}, {kHalf, kLamp, -kHalf}};
+  }
+};
+
+inline Scene lamp_under_ceiling_scene(bool floor, const Camera& camera) {
+  Scene s;
+  Material white;
+  white.base_color = glm::vec4(glm::vec3(LampScene::kAlbedo), 1.0f);
+  white.metallic = 0.0f;
+  white.roughness = 1.0f;
+  white.specular = 0.0f;
+  Material lamp = white;
+  lamp.base_color = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  lamp.emission = glm::vec3(LampScene::kRadiance);
+  s.materials = {white, lamp};
+  const float c = LampScene::kCeiling, l = LampScene::kLamp, h = LampScene::kHalf;
+  add_quad(s, {{-1, c, -1}, {1, c, -1}, {1, c, 1}, {-1, c, 1}}, {0, -1, 0}, 0);
+  add_quad(s, {{-h, l, -h}, {-h, l, h}, {h, l, h}, {h, l, -h}}, {0, 1, 0}, 1);
+  if (floor) add_quad(s, {{-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}}, {0, 1, 0}, 0);
+  s.cameras.push_back(camera);
   return s;
 }
 
