@@ -33,25 +33,25 @@ void main() {
     VslLight L = lights[j];
     uint pixel = px.y * uint(imageSize(g_position).x) + px.x;
     vec3 c = light_contribution(r, L, light_stream(pixel, j, pc.seed), pc.clamp_max, pc.vsl_multiplier);
-    if (c.x > 0.0 || c.y > 0.0 || c.z > 0.0) {
-      float vis;
-      if (light_kind(L) == VL_DIRECTIONAL) {
-        // Parallel light: the row's map sees the scene boundary along -n.
-        vec3 q = row.position.xyz - L.n_kind.xyz * (2.0 * pc.scene.w);
-        vis = shadow_visibility(shadow_maps, row, q, -L.n_kind.xyz, float(pc.shadow_resolution), pc.normal_offset);
-      } else {
-        // The light's centre, lifted off its own surface toward the row point.
-        vec3 n = L.n_kind.xyz;
-        vec3 q = L.p_radius.xyz;
-        if (light_kind(L) == VL_SURFACE || light_kind(L) == VL_AREA)
-          q += (dot(n, row.position.xyz - q) >= 0.0 ? n : -n) * (1e-5 * pc.scene.w);
-        vec3 side = dot(n, row.position.xyz - q) >= 0.0 ? n : -n;
-        vis = shadow_visibility(shadow_maps, row, q, light_kind(L) == VL_POINT || light_kind(L) == VL_SPOT
-                                ? normalize(row.position.xyz - q) : side,
-                                float(pc.shadow_resolution), pc.normal_offset);
-      }
-      value = vis * c;
+    // Visibility as the columns test it (shade_many.comp), from the row's
+    // cube map: the light's centre, or for a directional light a point
+    // upstream outside the scene. The row point is the map's centre, so the
+    // receiver-side test is that the light lies in front of its surface;
+    // a light on a surface is offset only along its own normal.
+    vec3 q = L.p_radius.xyz;
+    vec3 n_off;
+    int kind = light_kind(L);
+    if (kind == VL_DIRECTIONAL) {
+      q = row.position.xyz - L.n_kind.xyz * (2.0 * pc.scene.w);
+      n_off = -L.n_kind.xyz;
+    } else if (kind == VL_SURFACE || kind == VL_AREA) {
+      n_off = L.n_kind.xyz;
+      q += n_off * (1e-5 * pc.scene.w);
+    } else {
+      n_off = normalize(row.position.xyz - q);
     }
+    if ((c.x > 0.0 || c.y > 0.0 || c.z > 0.0) && dot(ng, q - row.position.xyz) > 0.0)
+      value = c * shadow_visibility(shadow_maps, row, q, n_off, float(pc.shadow_resolution), pc.normal_offset);
   }
   matrix[gl_GlobalInvocationID.y * pc.light_count + j] = vec4(value, 0.0);
 }

@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#include "shared/shadow.h"
 #include "shared/types.h"
 
 // MRCS rows, step 1: a cube shadow map centre at each sampled pixel's
@@ -26,6 +27,6 @@ void main() {
   L.position = vec4(c, float(LIGHT_POINT));
   L.axis = vec4(0.0);
   L.intensity = vec4(pos.w > 0.5 ? 1.0 : 0.0, 0.0, 0.0, 0.0);
-  L.shadow = vec4(float(6u * (i % pc.batch_rows)), 1e-3 * far_z, far_z, 0.0);
+  L.shadow = vec4(float(6u * (i % pc.batch_rows)), SHADOW_NEAR_FRACTION * far_z, far_z, 0.0);
   row_lights[i] = L;
 }

@@ -47,8 +47,7 @@ void main() {
           float t = clamp((cd - cos_outer) / max(cos_inner - cos_outer, 1e-4), 0.0, 1.0);
           falloff *= t * t;
         } else if (kind == LIGHT_AREA_SAMPLE) {
-          float c = dot(L.axis.xyz, -w_i);
-          falloff *= L.shadow.w > 0.5 ? abs(c) : max(c, 0.0);
+          falloff *= max(dot(L.axis.xyz, -w_i), 0.0);  // the emitting side (render/lights.cpp)
         }
         radiance_in = L.intensity.rgb * falloff;
       }

@@ -39,9 +39,11 @@ void main() {
       GpuLight S = shadows[first + i];
       // Visibility from the light's centre (METHOD.md section 2), first:
       // one filtered lookup is far cheaper than the integral it can skip.
+      // A light behind the receiver's own surface is shadowed by it: the
+      // point is never offset through its surface (a leak through thin walls).
       vec3 to_light = light_kind(L) == VL_DIRECTIONAL ? -L.n_kind.xyz : L.p_radius.xyz - r.x;
-      vec3 n_side = dot(ng, to_light) >= 0.0 ? ng : -ng;
-      float vis = shadow_visibility(shadow_maps, S, r.x, n_side, res, k_offset);
+      if (dot(ng, to_light) <= 0.0) continue;
+      float vis = shadow_visibility(shadow_maps, S, r.x, ng, res, k_offset);
       if (vis <= 0.0) continue;
       uint stream = light_stream(pixel, uint(S.intensity.y), seed);
       vec3 c = light_contribution(r, L, stream, clamp_max, multiplier);

@@ -18,7 +18,7 @@ void main() {
     gl_Position = ortho_clip(in_position - light.position.xyz, light.axis.xyz, light.shadow.z);
   } else {
     gl_Position = cube_face_clip(shadow_local(light, in_position - light.position.xyz), int(view.face),
-                                 light.shadow.y, light.shadow.z);
+                                 light.shadow.y);
   }
   gl_Layer = int(view.layer);
 }

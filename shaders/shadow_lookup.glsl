@@ -16,14 +16,15 @@ float shadow_filter(sampler2DArrayShadow maps, ShadowCoord sc, float res) {
   return mix(mix(g.w, g.z, f.x), mix(g.x, g.y, f.x), f.y);
 }
 
-// x: the point; ng: its geometric normal on the side facing the light;
-// k_offset: the normal offset in texels.
-float shadow_visibility(sampler2DArrayShadow maps, GpuLight L, vec3 x, vec3 ng, float res, float k_offset) {
+// x: the point; n_off: the direction to offset it in (its geometric normal
+// on its own front side, which the caller has checked faces the light);
+// k_offset: the normal offset in texels. Behind a hemicube: shadowed.
+float shadow_visibility(sampler2DArrayShadow maps, GpuLight L, vec3 x, vec3 n_off, float res, float k_offset) {
   ShadowCoord sc0 = shadow_coord(L, x, res);
-  if (sc0.layer < 0.0) return 1.0;
-  vec3 x_off = x + ng * (k_offset * sc0.texel_world);
+  if (sc0.layer < 0.0) return 0.0;
+  vec3 x_off = x + n_off * (k_offset * sc0.texel_world);
   ShadowCoord sc = shadow_coord(L, x_off, res);
-  return sc.layer < 0.0 ? 1.0 : shadow_filter(maps, sc, res);
+  return sc.layer < 0.0 ? 0.0 : shadow_filter(maps, sc, res);
 }
 
 #endif

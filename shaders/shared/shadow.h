@@ -12,35 +12,38 @@
 
 VSL_BEGIN
 
-// Perspective depth for a 90-degree face: A + B / z, z in [near, far].
-VSL_INLINE vec2 cube_depth_coeffs(float near_z, float far_z) {
-  float a = far_z / (far_z - near_z);
-  return vec2(a, -a * near_z);
-}
+// Depth is reversed (1 at the near plane, toward 0 far away) with no far
+// plane: a 90-degree face maps z in [near, inf) to depth = near / z, whose
+// float32 precision is relative (~6e-8 of z at every distance). So the near
+// plane can sit at 1e-6 of the scene's size and nothing next to a light (an
+// occluder a few millimetres from it, a thin shelf it lies on) is clipped.
+// The compare is "lit when the point's depth >= the map's" (GREATER_OR_EQUAL),
+// the clear value 0, and the raster bias negative (away from the light).
+#define SHADOW_NEAR_FRACTION 1e-6
 
 VSL_INLINE float axis_component(vec3 v, int axis) {
   return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
 }
 
 // Clip coordinates of `rel` (point minus light position) on cube face `face`.
-VSL_INLINE vec4 cube_face_clip(vec3 rel, int face, float near_z, float far_z) {
+VSL_INLINE vec4 cube_face_clip(vec3 rel, int face, float near_z) {
   int axis = face / 2;
   float s = (face % 2 == 0) ? 1.0f : -1.0f;
   float z = s * axis_component(rel, axis);
   float u = axis_component(rel, (axis + 1) % 3);
   float v = axis_component(rel, (axis + 2) % 3);
-  vec2 c = cube_depth_coeffs(near_z, far_z);
-  return vec4(u, v, c.x * z + c.y, z);
+  return vec4(u, v, near_z, z);
 }
 
 // Orthographic clip coordinates for a directional light: `rel` is the point
-// minus the scene centre, `dir` the travel direction, `extent` the scene radius.
+// minus the scene centre, `dir` the travel direction, `extent` the scene
+// radius. Depth reversed like the cubes': 1 upstream, 0 downstream.
 VSL_INLINE vec4 ortho_clip(vec3 rel, vec3 dir, float extent) {
   vec3 t;
   vec3 b;
   orthonormal_basis(dir, t, b);
   return vec4(dot(rel, t) / extent, dot(rel, b) / extent,
-              (dot(rel, dir) + extent) / (2.0f * extent), 1.0f);
+              (extent - dot(rel, dir)) / (2.0f * extent), 1.0f);
 }
 
 // The cube's own frame: world axes, or for LIGHT_HEMI a frame whose +z
@@ -55,8 +58,9 @@ VSL_INLINE vec3 shadow_local(GpuLight light, vec3 rel) {
 }
 
 // Where a point lands in a light's maps: (u, v) in [0,1], layer, depth.
-// layer < 0: behind a hemisphere light, where it has no map (its lobe is
-// zero there; callers treat the point as unshadowed).
+// layer < 0: behind a hemisphere light, where it has no map. Callers treat
+// such a point as shadowed: a light on a surface does not see through it
+// (the sphere of a VSL reaches behind its surface, its centre does not).
 struct ShadowCoord {
   vec2 uv;
   float layer;
@@ -86,7 +90,7 @@ VSL_INLINE ShadowCoord shadow_coord(GpuLight light, vec3 x, float resolution) {
     sc.texel_world = 0.0f;
     return sc;
   }
-  vec4 c = cube_face_clip(rel, face, light.shadow.y, light.shadow.z);
+  vec4 c = cube_face_clip(rel, face, light.shadow.y);
   float z = max(c.w, 1e-30f);
   sc.uv = vec2(c.x, c.y) / z * 0.5f + vec2(0.5f);
   sc.layer = light.shadow.x + float(face);

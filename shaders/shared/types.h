@@ -30,7 +30,7 @@ struct GpuLight {
   vec4 position;   // xyz, w: kind (LIGHT_*)
   vec4 axis;       // xyz: area normal / spot or directional travel direction; w: spot cos(outer)
   vec4 intensity;  // rgb: I (point/spot, W/sr), Le*A/pdf (area sample), E (directional); w: spot cos(inner)
-  vec4 shadow;     // x: first layer, y: near, z: far (or ortho half-extent), w: 1 if double-sided
+  vec4 shadow;     // x: first layer, y: near, z: farthest scene point (or ortho half-extent), w: unused
 };
 
 // One rendered shadow view: which light, which cube face, which layer.

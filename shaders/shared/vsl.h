@@ -83,6 +83,15 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint str
   float sin2 = vsl_cone(r, L, axis);
   // r = 0 is the VPL itself.
   if (!(radius > 0.0f)) return vpl_contribution(r, L, false, 0.0f);
+  // The authors' early-out on facing (vsl.fx): a light and a receiver that
+  // face away from each other as seen from the sphere's centre exchange
+  // nothing. The sphere reaches past both planes, so without it a light on
+  // one side of a thin wall (or on the top of a shelf, or around a convex
+  // edge) lights the other side whenever the receiver is within r.
+  if (e.kind == VL_SURFACE || e.kind == VL_AREA) {
+    vec3 to_light = vec3(L.p_radius) - r.x;
+    if (dot(r.frame.n, to_light) <= 0.0f || dot(e.n, to_light) >= 0.0f) return vec3(0.0f);
+  }
   vec3 phi = vec3(L.phi);
   float norm = 1.0f / (float(VSL_PI) * radius * radius);
   float omega = cone_solid_angle(sin2);

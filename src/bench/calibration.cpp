@@ -25,7 +25,7 @@ Calibration run_calibration(Context& ctx, uint32_t invocations, uint32_t samples
   d.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
   d.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
   Image2D maps(ctx, d);
-  Sampler sampler = make_compare_sampler(ctx);
+  Sampler sampler = make_compare_sampler(ctx, VK_COMPARE_OP_GREATER_OR_EQUAL);  // as the shadow maps
   Buffer out(ctx, std::size_t(invocations) * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
   Kernel k(ctx, spv_calibrate_comp, sizeof(spv_calibrate_comp),
            {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},

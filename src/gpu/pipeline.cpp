@@ -39,13 +39,13 @@ PipelineLayout make_pipeline_layout(Context& ctx, const std::vector<VkDescriptor
   return PipelineLayout(ctx.device(), l);
 }
 
-Sampler make_compare_sampler(Context& ctx) {
+Sampler make_compare_sampler(Context& ctx, VkCompareOp op) {
   VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   si.magFilter = VK_FILTER_NEAREST;
   si.minFilter = VK_FILTER_NEAREST;
   si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   si.compareEnable = VK_TRUE;
-  si.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  si.compareOp = op;
   si.maxLod = 0.0f;
   VkSampler s;
   VK_CHECK(vkCreateSampler(ctx.device(), &si, nullptr, &s));
@@ -124,7 +124,7 @@ PipelineHandle make_graphics_pipeline(Context& ctx, const GraphicsDesc& d) {
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   ds.depthTestEnable = VK_TRUE;
   ds.depthWriteEnable = VK_TRUE;
-  ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  ds.depthCompareOp = d.depth_compare;
 
   std::vector<VkPipelineColorBlendAttachmentState> blends(d.color_attachments);
   for (auto& b : blends) b.colorWriteMask = 0xF;

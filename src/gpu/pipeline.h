@@ -48,6 +48,7 @@ struct GraphicsDesc {
   bool depth_bias = false;
   float depth_bias_slope = 0.0f;
   float depth_bias_constant = 0.0f;
+  VkCompareOp depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;  // GREATER_OR_EQUAL for reversed depth
 };
 
 PipelineHandle make_graphics_pipeline(Context& ctx, const GraphicsDesc& d);
@@ -60,7 +61,10 @@ VkDescriptorSet allocate_set(Context& ctx, VkDescriptorPool pool, VkDescriptorSe
 // Descriptor writes collected, then flushed in one vkUpdateDescriptorSets.
 // The shadow-map sampler: nearest (D32 has no linear filter on lavapipe),
 // clamped, comparing LESS_OR_EQUAL (lit when not behind the map).
-Sampler make_compare_sampler(Context& ctx);
+// A nearest-texel depth-compare sampler; `op` compares the reference
+// against the stored depth (VK_COMPARE_OP_GREATER_OR_EQUAL for the shadow
+// maps' reversed depth: lit when the point is no nearer the light).
+Sampler make_compare_sampler(Context& ctx, VkCompareOp op);
 
 class DescriptorWriter {
  public:

@@ -13,6 +13,8 @@ std::uint32_t light_stream(std::uint32_t point, std::uint32_t light, std::uint32
 
 bool light_visible(const RayScene& rays, glm::vec3 x, glm::vec3 ng, const shader::VslLight& L,
                    float scene_magnitude) {
+  // As the shaders test it: a light behind the receiver's own surface is
+  // shadowed by it, and each end is offset only to its own front side.
   const int kind = shader::light_kind(L);
   if (kind == VL_DIRECTIONAL) {
     const glm::vec3 w = -glm::vec3(L.n_kind);
@@ -20,13 +22,14 @@ bool light_visible(const RayScene& rays, glm::vec3 x, glm::vec3 ng, const shader
     return !rays.occluded(offset_ray_origin(x, ng, scene_magnitude), w, 1e30f);
   }
   const glm::vec3 p(L.p_radius);
-  const float side = glm::dot(p - x, ng);
-  const glm::vec3 o = offset_ray_origin(x, side >= 0.0f ? ng : -ng, scene_magnitude);
-  // Surface and area lights sit on geometry: lift them off it, toward x.
+  if (!(glm::dot(p - x, ng) > 0.0f)) return false;
+  const glm::vec3 o = offset_ray_origin(x, ng, scene_magnitude);
+  // Surface and area lights sit on geometry: lift them off it, on their side.
   glm::vec3 q = p;
   if (kind == VL_SURFACE || kind == VL_AREA) {
     const glm::vec3 n(L.n_kind);
-    q = offset_ray_origin(p, glm::dot(n, o - p) >= 0.0f ? n : -n, scene_magnitude);
+    if (!(glm::dot(n, o - p) > 0.0f)) return false;
+    q = offset_ray_origin(p, n, scene_magnitude);
   }
   return !rays.segment_occluded(o, q);
 }

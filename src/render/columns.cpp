@@ -21,9 +21,7 @@ GpuLight shadow_entry(const shader::VslLight& L, const Scene& scene, float weigh
     if (hemi) p += glm::vec3(L.n_kind) * (1e-5f * R);
     g.position = glm::vec4(p, float(hemi ? LIGHT_HEMI : LIGHT_POINT));
     g.axis = glm::vec4(glm::vec3(L.n_kind), 0.0f);
-    const float far_z = 1.01f * (glm::length(p - scene.bounds.center()) + R) + 1e-6f;
-    g.shadow.y = 1e-3f * far_z;
-    g.shadow.z = far_z;
+    cube_range(scene, p, g);
   }
   g.intensity = glm::vec4(weight, float(index), 0.0f, 0.0f);
   return g;

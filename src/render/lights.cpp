@@ -12,14 +12,13 @@ namespace {
 
 float luminance(const glm::vec3& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
 
-// Near and far planes for a cube map at `p` that must see the whole scene.
+}  // namespace
+
 void cube_range(const Scene& scene, const glm::vec3& p, GpuLight& L) {
   const float far_z = 1.01f * (glm::length(p - scene.bounds.center()) + scene.bounds.radius()) + 1e-6f;
-  L.shadow.y = 1e-3f * far_z;  // D32 keeps ~6e-5 * far of depth resolution at this ratio
+  L.shadow.y = float(SHADOW_NEAR_FRACTION) * far_z;
   L.shadow.z = far_z;
 }
-
-}  // namespace
 
 int views_of(const GpuLight& light) {
   const int kind = int(light.position.w);
@@ -80,14 +79,22 @@ std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, 
     const glm::vec3 b = scene.vertices[scene.indices[3 * et.triangle + 1]].position;
     const glm::vec3 c = scene.vertices[scene.indices[3 * et.triangle + 2]].position;
     const glm::vec3 p = (1.0f - su) * a + su * (1.0f - v) * b + su * v * c;
-    const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+    glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
     const Material& m = scene.materials[et.material];
+    // A double-sided emitter: one side per sample, each with probability
+    // 1/2 (et.power counts both), as the light tracer picks it. The point
+    // sits just off the chosen side, so the emitter's own surface hides it
+    // from the other.
+    float sides = 1.0f;
+    if (m.double_sided) {
+      sides = 2.0f;
+      if (rng.uniform() < 0.5f) n = -n;
+    }
     GpuLight L{};
     L.position = glm::vec4(p + offset * n, float(LIGHT_AREA_SAMPLE));
     L.axis = glm::vec4(n, 0.0f);
-    L.intensity = glm::vec4(m.emission * float(et.area / (p_t * area_samples)), 0.0f);
+    L.intensity = glm::vec4(m.emission * float(sides * et.area / (p_t * area_samples)), 0.0f);
     cube_range(scene, p, L);
-    L.shadow.w = m.double_sided ? 1.0f : 0.0f;
     out.push_back(L);
   }
   return out;

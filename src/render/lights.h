@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "shared/shadow.h"
 #include "shared/types.h"
 
 namespace vsl {
@@ -18,6 +19,11 @@ using shader::GpuShadowView;
 // (stratified over the power CDF); each carries Le * A_t / (p_t * M) so that
 // the sum over samples estimates the area integral without bias.
 std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, std::uint64_t seed);
+
+// Near plane of a cube map at `p` (shadow.y): SHADOW_NEAR_FRACTION of the
+// farthest scene point, which is shadow.z (kept for reference: the
+// projection has no far plane, shared/shadow.h).
+void cube_range(const Scene& scene, const glm::vec3& p, GpuLight& L);
 
 // Views each light needs: 6 cube faces, 5 for a hemicube, or 1 orthographic map.
 int views_of(const GpuLight& light);

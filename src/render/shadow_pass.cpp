@@ -20,7 +20,7 @@ ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution,
   d.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
   maps_ = Image2D(ctx, d);
 
-  sampler_ = make_compare_sampler(ctx);
+  sampler_ = make_compare_sampler(ctx, VK_COMPARE_OP_GREATER_OR_EQUAL);  // reversed depth (shared/shadow.h)
 
   RenderPassDesc rd;
   rd.depth = VK_FORMAT_D32_SFLOAT;
@@ -50,13 +50,14 @@ ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution,
   gd.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
   gd.cull = VK_CULL_MODE_NONE;  // open geometry casts shadows from both sides
   gd.depth_bias = true;
-  gd.depth_bias_slope = 1.5f;  // slope part of the bias; the normal offset does the rest
+  gd.depth_bias_slope = -1.5f;  // slope part of the bias, away from the light; the normal offset does the rest
+  gd.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
   pipeline_ = make_graphics_pipeline(ctx, gd);
 }
 
 void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count) {
   VkClearValue clear{};
-  clear.depthStencil = {1.0f, 0};
+  clear.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
   VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   bi.renderPass = pass_;
   bi.framebuffer = framebuffer_;

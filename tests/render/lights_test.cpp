@@ -104,7 +104,7 @@ TEST(ShadowProjection, LookupMatchesRasterFace) {
     const int face = int(sc.layer - 12.0f);
     ASSERT_GE(face, 0);
     ASSERT_LT(face, 6);
-    const glm::vec4 clip = shader::cube_face_clip(x - glm::vec3(L.position), face, 0.01f, 10.0f);
+    const glm::vec4 clip = shader::cube_face_clip(x - glm::vec3(L.position), face, 0.01f);
     EXPECT_GT(clip.w, 0.0f);
     // Inside the face's frustum, and the same texel and depth.
     EXPECT_LE(std::abs(clip.x), clip.w * 1.0001f);
@@ -116,12 +116,21 @@ TEST(ShadowProjection, LookupMatchesRasterFace) {
   }
 }
 
-TEST(ShadowProjection, DepthIsMonotoneInDistance) {
-  float prev = -1.0f;
-  for (float z = 0.02f; z < 10.0f; z *= 1.5f) {
-    const glm::vec4 c = shader::cube_face_clip(glm::vec3(z, 0.0f, 0.0f), 0, 0.01f, 10.0f);
+// Reversed depth with no far plane (shared/shadow.h): depth falls with
+// distance, and its float32 resolution is relative, so two points 1e-5
+// apart in relative distance get different depths from the near plane out
+// to 1e7 times it: a near plane at 1e-6 of the scene clips nothing that
+// matters and costs no precision far away.
+TEST(ShadowProjection, ReversedDepthKeepsRelativeResolution) {
+  const float near_z = 1e-6f;
+  float prev = 2.0f;
+  for (float z = 2e-6f; z < 10.0f; z *= 1.5f) {
+    const glm::vec4 c = shader::cube_face_clip(glm::vec3(z, 0.0f, 0.0f), 0, near_z);
     const float d = c.z / c.w;
-    EXPECT_GT(d, prev);
+    EXPECT_LT(d, prev) << z;
+    EXPECT_GT(d, 0.0f) << z;
+    const glm::vec4 c2 = shader::cube_face_clip(glm::vec3(z * (1.0f + 1e-5f), 0.0f, 0.0f), 0, near_z);
+    EXPECT_LT(c2.z / c2.w, d) << "depths of z and z(1 + 1e-5) coincide at z = " << z;
     prev = d;
   }
 }
