@@ -7,6 +7,8 @@
 #include "shared/vsl.h"
 
 layout(constant_id = 1) const int METHOD = METHOD_VSL;
+// The VSL's crease normalisation (shared/vsl.h, vsl_light_area).
+layout(constant_id = 2) const bool VSL_CREASE = false;
 
 // stream: light_stream(point, light, seed) as host/gather.cpp forms it.
 uint light_stream(uint point, uint light, uint seed) {
@@ -24,7 +26,7 @@ vec3 light_contribution(Receiver r, VslLight L, uint stream, float clamp_max, fl
   vec3 axis;
   float sin2 = vsl_cone(r, L, axis);
   uint m = vsl_sample_count(r, e, sin2, multiplier);
-  return vsl_contribution(r, e, m, stream);
+  return vsl_contribution(r, e, m, stream, VSL_CREASE);
 }
 
 #endif

@@ -4,7 +4,7 @@
     python3 tools/make_scenes.py [outdir]      (default: the repository's assets/)
 
 cornell and cornell-glossy are the published Cornell box (tools/scenes/cornell.py);
-tableau, hall and furnace are procedural (tools/scenes/*.py). assets/README.md
+tableau, hall, furnace and kitchen are procedural (tools/scenes/*.py). assets/README.md
 says what each one tests.
 
 The output is deterministic (the committed assets are checked against it by
@@ -19,7 +19,7 @@ import sys
 sys.dont_write_bytecode = True  # the regeneration test runs this from the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from scenes import cornell, furnace, hall, tableau  # noqa: E402
+from scenes import cornell, furnace, hall, kitchen, tableau  # noqa: E402
 
 SCENES = [
     ("cornell.gltf", cornell.cornell),
@@ -27,6 +27,7 @@ SCENES = [
     ("tableau.gltf", tableau.scene),
     ("hall.gltf", hall.scene),
     ("furnace.gltf", furnace.scene),
+    ("kitchen.gltf", kitchen.scene),
 ]
 
 

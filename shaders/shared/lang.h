@@ -14,7 +14,7 @@ using uint = std::uint32_t;
 using glm::dot; using glm::cross; using glm::normalize; using glm::length; using glm::clamp;
 using glm::mix; using glm::max; using glm::min; using glm::abs; using glm::sqrt;
 using glm::sign; using glm::fract;
-using std::cos; using std::sin; using std::pow; using std::floor; using std::ceil;
+using std::cos; using std::sin; using std::asin; using std::pow; using std::floor; using std::ceil;
 inline float inversesqrt(float x) { return 1.0f / std::sqrt(x); }
 }  // namespace vsl::shader
 #define VSL_BEGIN namespace vsl::shader {

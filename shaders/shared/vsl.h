@@ -15,6 +15,9 @@ VSL_BEGIN
 // constant over it to far better than float noise: the integral is
 // F(w_c) * Omega, evaluated exactly instead of sampled.
 #define VSL_FAR_SIN2 1e-6
+// The facing early-out's margin, as a fraction of the centre's distance
+// (about 0.06 degrees of the receiver's and the light's horizons).
+#define VSL_FACING_MARGIN 1e-3
 // Hard cap on iterations per (point, light): bounds the shader's loop.
 #define VSL_MAX_SAMPLES 64
 // When the cone is this much narrower than both lobes, F is nearly constant
@@ -38,18 +41,23 @@ VSL_INLINE float vsl_cone(Receiver r, VslLight L, OUT(vec3) axis) {
   return d2 <= r2 ? 1.0f : r2 / d2;
 }
 
-// GGX lobe width as a solid angle, ~4 pi alpha^2, capped at the hemisphere;
-// a mostly diffuse surface counts as the hemisphere.
-VSL_INLINE float lobe_solid_angle(BrdfParams b, float n_dot_v) {
-  if (specular_probability(b, n_dot_v) < 0.25f) return 2.0f * float(VSL_PI);
+// The width of the BRDF's sharpest feature as a solid angle: the GGX lobe,
+// ~4 pi alpha_t alpha_b, capped at the hemisphere. Sized from the specular
+// lobe whatever its weight: a glTF plastic (F0 = 0.04) at roughness 0.1 puts
+// only a few percent of its albedo in the highlight, but the highlight is
+// 1e-3 sr wide, and a cone much wider than that needs more than one sample
+// (and all three strategies) not to speckle. A surface with no specular
+// lobe at all (metallic 0, specular factor 0) is the hemisphere.
+VSL_INLINE float lobe_solid_angle(BrdfParams b) {
+  if (b.metallic <= 0.0f && b.dielectric_f90 <= 0.0f) return 2.0f * float(VSL_PI);
   float a2 = b.alpha_t * b.alpha_b;
   return clamp(4.0f * float(VSL_PI) * a2, 1e-8f, 2.0f * float(VSL_PI));
 }
 
 // The narrower of the two lobes (receiver, and the light's for surface lights).
 VSL_INLINE float vsl_lobe_min(Receiver r, LightEval e) {
-  float lobe = lobe_solid_angle(r.brdf, dot(r.frame.n, r.w_o));
-  if (e.kind == VL_SURFACE) lobe = min(lobe, lobe_solid_angle(e.brdf, max(dot(e.n, vec3(e.L.w_in)), 0.0f)));
+  float lobe = lobe_solid_angle(r.brdf);
+  if (e.kind == VL_SURFACE) lobe = min(lobe, lobe_solid_angle(e.brdf));
   return lobe;
 }
 
@@ -72,10 +80,32 @@ VSL_INLINE float vsl_pdf_sum(Receiver r, LightEval e, vec3 w, float pdf_cone) {
   return pdf_cone + brdf_pdf(r.brdf, r.frame, r.w_o, w) + emission_pdf(e, -w);
 }
 
+// The authors' crease normalisation (vsl.fx, effectiveLightArea): where
+// the receiver's plane cuts the light's disc (radius r in the light's tangent
+// plane), Phi is divided by the part of the disc on the centre's side of the
+// cut, not by pi r^2, so that light spread behind the receiver's plane is not
+// lost. h is the distance within the light's plane from its centre to the
+// cut; the segment on the centre's side has area
+// r^2 (t sqrt(1 - t^2) + asin(t) + pi / 2), t = h / r, from pi r^2 / 2 at
+// h = 0 to pi r^2 at h = r. Parallel planes (|n_p . n_x| > 0.995) never cut.
+VSL_INLINE float vsl_light_area(Receiver r, LightEval e) {
+  float radius = e.L.p_radius.w;
+  float full = float(VSL_PI) * radius * radius;
+  if (e.kind != VL_SURFACE && e.kind != VL_AREA) return full;
+  float c = dot(e.n, r.frame.n);
+  float s2 = 1.0f - c * c;
+  if (s2 < 0.01f) return full;
+  float l = abs(dot(r.frame.n, vec3(e.L.p_radius) - r.x));  // centre's height over the receiver's plane
+  float t = l * inversesqrt(s2) / radius;
+  if (t >= 1.0f) return full;
+  return radius * radius * (t * sqrt(max(1.0f - t * t, 0.0f)) + asin(t) + 0.5f * float(VSL_PI));
+}
+
 // The VSL contribution without visibility. `samples` iterations (see
 // vsl_sample_count); `stream` selects the deterministic sample sequence (the
-// caller hashes pixel, light and seed into it).
-VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint stream) {
+// caller hashes pixel, light and seed into it); `crease`: normalise by
+// vsl_light_area instead of pi r^2.
+VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint stream, bool crease) {
   VslLight L = e.L;
   if (e.kind == VL_DIRECTIONAL) return vpl_contribution(r, L, false, 0.0f);
   float radius = L.p_radius.w;
@@ -87,13 +117,17 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint str
   // face away from each other as seen from the sphere's centre exchange
   // nothing. The sphere reaches past both planes, so without it a light on
   // one side of a thin wall (or on the top of a shelf, or around a convex
-  // edge) lights the other side whenever the receiver is within r.
+  // edge) lights the other side whenever the receiver is within r. The
+  // margin (VSL_FACING_MARGIN of the distance) keeps rounding from letting
+  // pairs on one zero-thickness surface (a light on a roof's top, a receiver
+  // on the ceiling under it) through: their integrand is not zero.
   if (e.kind == VL_SURFACE || e.kind == VL_AREA) {
     vec3 to_light = vec3(L.p_radius) - r.x;
-    if (dot(r.frame.n, to_light) <= 0.0f || dot(e.n, to_light) >= 0.0f) return vec3(0.0f);
+    float margin = float(VSL_FACING_MARGIN) * length(to_light);
+    if (dot(r.frame.n, to_light) <= margin || dot(e.n, to_light) >= -margin) return vec3(0.0f);
   }
   vec3 phi = vec3(L.phi);
-  float norm = 1.0f / (float(VSL_PI) * radius * radius);
+  float norm = 1.0f / (crease ? vsl_light_area(r, e) : float(VSL_PI) * radius * radius);
   float omega = cone_solid_angle(sin2);
   if (sin2 <= float(VSL_FAR_SIN2)) return phi * norm * omega * light_integrand(r, e, axis, false);
 
@@ -129,8 +163,12 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint str
   return phi * norm * sum / float(max(samples, 1u));
 }
 
+VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint stream) {
+  return vsl_contribution(r, e, samples, stream, false);
+}
+
 VSL_INLINE vec3 vsl_contribution(Receiver r, VslLight L, uint samples, uint stream) {
-  return vsl_contribution(r, light_eval(L), samples, stream);
+  return vsl_contribution(r, light_eval(L), samples, stream, false);
 }
 
 VSL_END

@@ -55,6 +55,12 @@ std::pair<std::string, double> parse_fail_above(const std::string& v) {
                              std::numeric_limits<double>::max())};
 }
 
+bool parse_switch(const std::string& flag, const std::string& v) {
+  if (v == "on") return true;
+  if (v == "off") return false;
+  fail(flag, ": expected on or off, got '", v, "'");
+}
+
 void parse_res(const std::string& v, int& w, int& h) {
   const auto x = v.find('x');
   if (x == std::string::npos) fail("--res: expected WxH (e.g. 512x512), got '", v, "'");
@@ -111,6 +117,7 @@ std::string usage(const std::string& command) {
         "  --radius-k K         VSL radius from the K-th nearest light (default 10)\n"
         "  --radius-scale S     VSL radius = S * that distance (default 2)\n"
         "  --vsl-samples M      multiplier of the VSL sample count (default 1)\n"
+        "  --vsl-crease on|off  the authors' crease normalisation of the VSL (default off)\n"
         "  --clamp X            vpl-clamped: largest RGB contribution per light (default 0.01)\n"
         "  --indirect-only      leave out the direct light (bounce-0 lights)\n"
         "  --max-depth D        longest light path, in scattering events: 1 = direct\n"
@@ -251,6 +258,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--rows") r.rows = int(parse_int(a, value(), 1, 4096));
     else if (a == "--cols") r.cols = int(parse_int(a, value(), 0, 1 << 24));
     else if (a == "--vsl-samples") r.vsl_samples = parse_float(a, value(), 1e-3, 64.0);
+    else if (a == "--vsl-crease") r.vsl_crease = parse_switch(a, value());
     else if (a == "--clamp") r.clamp = parse_float(a, value(), 1e-12, 1e12);
     else if (a == "--indirect-only") r.indirect_only = true;
     else if (a == "--max-depth") r.max_depth = int(parse_int(a, value(), 1, 1024));

@@ -47,7 +47,7 @@ glm::dvec3 gather(const RayScene& rays, const std::vector<shader::VslLight>& lig
         glm::vec3 axis;
         const float sin2 = shader::vsl_cone(r, L, axis);
         const uint32_t m = shader::vsl_sample_count(r, L, sin2, opt.sample_multiplier);
-        c = shader::vsl_contribution(r, L, m, light_stream(point, j, opt.seed));
+        c = shader::vsl_contribution(r, shader::light_eval(L), m, light_stream(point, j, opt.seed), opt.crease);
         break;
       }
       case GatherMethod::Vpl: c = shader::vpl_contribution(r, L, false, 0.0f); break;

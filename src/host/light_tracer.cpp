@@ -69,6 +69,7 @@ struct Tracer {
                     ? glm::vec4(glm::vec3(tangent) / tl, tangent.w)
                     : glm::vec4(1.0f, 0.0f, 0.0f, tangent.w);
 
+      if (is_black(m, base)) return;
       if (!is_perfect_mirror(m)) {
         VirtualLight r;
         r.kind = LightKind::Surface;
@@ -116,16 +117,18 @@ struct Tracer {
 // records come back in path order with each path's record count.
 struct Batch {
   std::vector<std::vector<VirtualLight>> lights;    // per chunk
-  std::vector<std::vector<std::uint32_t>> counts;  // per chunk, per path
+  std::vector<std::vector<std::uint32_t>> counts;  // per chunk, per path: its records
+  std::vector<std::vector<std::uint32_t>> counted;  // per chunk, per path: those counted toward the target
 };
 
 constexpr std::uint64_t kChunk = 512;
 
-Batch trace_batch(const Tracer& tracer, std::uint64_t first, std::uint64_t count) {
+Batch trace_batch(const Tracer& tracer, std::uint64_t first, std::uint64_t count, bool count_directional) {
   const std::size_t chunks = std::size_t((count + kChunk - 1) / kChunk);
   Batch b;
   b.lights.resize(chunks);
   b.counts.resize(chunks);
+  b.counted.resize(chunks);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       for (std::size_t c = range.begin(); c != range.end(); ++c) {
@@ -133,12 +136,19 @@ Batch trace_batch(const Tracer& tracer, std::uint64_t first, std::uint64_t count
                         const std::uint64_t hi = std::min(first + count, lo + kChunk);
                         std::vector<VirtualLight>& out = b.lights[c];
                         std::vector<std::uint32_t>& n = b.counts[c];
+                        std::vector<std::uint32_t>& k = b.counted[c];
                         out.reserve(std::size_t(hi - lo) * 4);
                         n.reserve(std::size_t(hi - lo));
+                        k.reserve(std::size_t(hi - lo));
                         for (std::uint64_t i = lo; i < hi; ++i) {
                           const std::size_t before = out.size();
                           tracer.trace(i, out);
                           n.push_back(std::uint32_t(out.size() - before));
+                          std::uint32_t counted = n.back();
+                          if (!count_directional)
+                            for (std::size_t r = before; r < out.size(); ++r)
+                              counted -= out[r].kind == LightKind::Directional ? 1u : 0u;
+                          k.push_back(counted);
                         }
                       }
                     });
@@ -160,36 +170,42 @@ LightSet trace_lights(const RayScene& rays, const Scene& scene, const LightTrace
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   set.lights.reserve(std::size_t(std::min<std::uint64_t>(target + 64, 1u << 26)));
 
-  // Rounds: trace a batch sized from the lights-per-path seen so far, take
-  // its paths in order until the target is met, drop the rest. The result
-  // depends only on which paths are taken, never on the batch sizes.
-  std::uint64_t next = 0;
+  // Rounds: trace a batch sized from the counted lights per path seen so
+  // far, take its paths in order until the target is met, drop the rest. The
+  // result depends only on which paths are taken, never on the batch sizes.
+  // A scene whose paths leave few counted records (a sun that mostly misses
+  // the geometry) stops after max_paths paths.
+  const std::uint64_t max_paths = 64 * target + 4096;
+  std::uint64_t next = 0, counted = 0;
   bool done = false;
   while (!done) {
-    const std::uint64_t have = set.lights.size();
-    const std::uint64_t remaining = target - have;
+    const std::uint64_t remaining = target - counted;
     std::uint64_t batch;
     if (next == 0) {
       batch = std::min<std::uint64_t>(remaining, 4096);
     } else {
-      const double per_path = double(have) / double(next);
+      const double per_path = std::max(double(counted) / double(next), 1.0 / 64.0);
       batch = std::uint64_t(std::ceil(double(remaining) / per_path * 1.02)) + 64;
     }
+    batch = std::min(batch, max_paths - next);
     Batch b;
-    arena.execute([&] { b = trace_batch(tracer, next, batch); });
+    arena.execute([&] { b = trace_batch(tracer, next, batch, options.count_directional); });
     for (std::size_t c = 0; c < b.lights.size() && !done; ++c) {
       std::size_t at = 0;
-      for (std::uint32_t n : b.counts[c]) {
+      for (std::size_t i = 0; i < b.counts[c].size(); ++i) {
+        const std::uint32_t n = b.counts[c][i];
         set.lights.insert(set.lights.end(), b.lights[c].begin() + std::ptrdiff_t(at),
                           b.lights[c].begin() + std::ptrdiff_t(at + n));
         at += n;
+        counted += b.counted[c][i];
         ++next;
-        if (set.lights.size() >= target) {
+        if (counted >= target) {
           done = true;
           break;
         }
       }
     }
+    done = done || next >= max_paths;
   }
 
   // The records carry power / P_s so far: divide by the path count.

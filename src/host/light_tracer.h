@@ -13,7 +13,8 @@
 //     single-sided materials when rendering, but light still arrives there);
 //     normals are turned toward the side the light arrived from;
 //   - no virtual light on a perfect mirror (metallic >= 1, roughness <= 0.02),
-//     the path continues through it;
+//     the path continues through it; none on a black surface (is_black), the
+//     path ends there;
 //   - continuation by brdf_sample, throughput *= f cos / pdf with cos about
 //     the record's normal (no adjoint shading-normal correction); a direction
 //     below the geometric surface ends the path;
@@ -34,6 +35,10 @@ namespace vsl {
 
 struct LightTraceOptions {
   std::uint64_t target_lights = 10000;  // stop after the first path that reaches it
+  // Whether a directional light's bounce-0 records count toward the target.
+  // The renderer merges them into one record per light (they differ only in
+  // a point that no estimator uses), so it counts the others only.
+  bool count_directional = true;
   std::uint64_t seed = 1;
   int max_depth = 31;  // bounces after leaving the source (light_tracer_depth(32))
   int threads = 0;    // 0 = all cores; the output does not depend on it
@@ -42,7 +47,8 @@ struct LightTraceOptions {
 struct LightSet {
   std::vector<VirtualLight> lights;  // path 0's records, then path 1's, ...
   glm::dvec3 emitted_power{0.0};     // sum of every source's RGB power (W)
-  std::uint64_t paths = 0;           // P, the smallest count with lights >= target
+  std::uint64_t paths = 0;           // P, the smallest count with counted lights >= target
+                                     // (or 64 * target + 4096 paths, if fewer arise)
 };
 
 // Deterministic: path i draws from Pcg32(seed, i) only, so for one seed the
@@ -57,5 +63,13 @@ inline int light_tracer_depth(int max_depth) { return max_depth - 1; }
 
 // A perfect mirror hosts no virtual light (its BRDF is a delta).
 inline bool is_perfect_mirror(const Material& m) { return m.metallic >= 1.0f && m.roughness <= 0.02f; }
+
+// A surface whose BRDF is zero for every pair of directions (a black
+// dielectric with no specular lobe) hosts no virtual light either: it would
+// light nothing, and the path ends there.
+inline bool is_black(const Material& m, const glm::vec3& base_color) {
+  return m.metallic <= 0.0f && m.specular <= 0.0f && base_color.x <= 0.0f && base_color.y <= 0.0f &&
+         base_color.z <= 0.0f;
+}
 
 }  // namespace vsl

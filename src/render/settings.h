@@ -21,6 +21,7 @@ struct RenderSettings {
   int radius_k = 10;
   float radius_scale = 2.0f;    // measured with MRCS: docs/radius.md
   float vsl_samples = 1.0f;      // multiplier of the VSL sample count
+  bool vsl_crease = false;       // the authors' crease normalisation (shared/vsl.h)
   float clamp = 0.01f;           // vpl-clamped: largest RGB channel per light
   bool indirect_only = false;    // drop the bounce-0 (direct) lights
   // Longest light path in scattering events (pbrt's maxdepth), the same for

@@ -49,8 +49,13 @@ ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution,
   gd.vertex_stride = sizeof(Vertex);
   gd.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
   gd.cull = VK_CULL_MODE_NONE;  // open geometry casts shadows from both sides
-  gd.depth_bias = true;
-  gd.depth_bias_slope = -1.5f;  // slope part of the bias, away from the light; the normal offset does the rest
+  // No slope-scaled raster bias: the receiver's normal offset of 1.5 texels
+  // clears a planar surface's own depth under the 2x2 filter at every angle
+  // (it needs 1.5 sin(theta)), while a slope bias pushes an occluder back by
+  // up to a texel times tan(theta) and lets light through where a thin wall
+  // meets a ceiling (in a zero-thickness room under a sun, a slope bias of 1.5
+  // let 6x (VPL maps, 128 texels) to 28x (direct, 512) more light through).
+  gd.depth_bias = false;
   gd.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
   pipeline_ = make_graphics_pipeline(ctx, gd);
 }

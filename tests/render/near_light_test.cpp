@@ -17,6 +17,7 @@
 #include "render/renderer.h"
 #include "scene/camera.h"
 #include "support/agreement.h"
+#include "support/estimators.h"
 #include "support/gpu.h"
 #include "support/polygon_light.h"
 
@@ -102,29 +103,6 @@ RenderSettings settings(int size, int max_depth) {
   return s;
 }
 
-// Runs of each estimator with seeds 1..runs.
-std::vector<Image> pt_runs(const Scene& scene, RenderSettings s, int runs, int spp) {
-  const RayScene rays(scene);
-  std::vector<Image> out;
-  for (int k = 1; k <= runs; ++k) {
-    s.seed = std::uint64_t(k);
-    s.spp = spp;
-    PathTracerOptions o = path_tracer_options(s);
-    o.pixel_positions = 1;  // pixel centres, as the analytic image
-    out.push_back(path_trace(scene, rays, o).image);
-  }
-  return out;
-}
-
-std::vector<Image> gpu_runs(Context& ctx, const Scene& scene, RenderSettings s, int runs) {
-  std::vector<Image> out;
-  for (int k = 1; k <= runs; ++k) {
-    s.seed = s.cluster_seed = std::uint64_t(k);
-    out.push_back(render(ctx, scene, s).image);
-  }
-  return out;
-}
-
 void expect_matches(const char* what, const std::vector<Image>& runs, const Image& expected,
                     const std::vector<Region>& regions, double rel) {
   const std::vector<Estimate> est = test::region_estimates(runs, regions);
@@ -156,16 +134,16 @@ TEST(NearLight, CeilingMatchesLambertsFormula) {
   });
   const std::vector<Region> regions = grid(6);
   RenderSettings s = settings(size, 32);
-  expect_matches("pt", pt_runs(scene, s, 4, 16), expected, regions, 0.02);
+  expect_matches("pt", test::pt_runs(scene, s, 4, 16), expected, regions, 0.02);
 
   auto ctx = test::make_test_context();
   s.method = Method::Direct;
   s.area_samples = 256;
-  expect_matches("direct", gpu_runs(*ctx, scene, s, 4), expected, regions, 0.02);
+  expect_matches("direct", test::gpu_runs(*ctx, scene, s, 4), expected, regions, 0.02);
   s.method = Method::Vpl;
   s.cols = 0;
   s.lights = 3000;
-  expect_matches("vpl", gpu_runs(*ctx, scene, s, 4), expected, regions, 0.02);
+  expect_matches("vpl", test::gpu_runs(*ctx, scene, s, 4), expected, regions, 0.02);
   EXPECT_EQ(ctx->validation_messages(), 0);
 }
 
@@ -186,7 +164,7 @@ TEST(NearLight, FloorLitThroughTheCeiling) {
   });
   std::printf("floor centre: analytic %.4f\n", test::region_mean(expected, regions[0]));
   RenderSettings s = settings(size, 2);
-  expect_matches("pt", pt_runs(scene, s, 4, 32), expected, regions, 0.03);
+  expect_matches("pt", test::pt_runs(scene, s, 4, 32), expected, regions, 0.03);
 
   auto ctx = test::make_test_context();
   s.method = Method::Direct;
@@ -195,6 +173,6 @@ TEST(NearLight, FloorLitThroughTheCeiling) {
   s.method = Method::Vpl;
   s.cols = 0;
   s.lights = 4000;
-  expect_matches("vpl", gpu_runs(*ctx, scene, s, 4), expected, regions, 0.03);
+  expect_matches("vpl", test::gpu_runs(*ctx, scene, s, 4), expected, regions, 0.03);
   EXPECT_EQ(ctx->validation_messages(), 0);
 }

@@ -206,3 +206,44 @@ TEST(VplContribution, ClampScalesDown) {
   for (int c = 0; c < 3; ++c) EXPECT_LE(clamped[c], full[c]);
   EXPECT_NEAR(clamped.y / clamped.x, full.y / full.x, 1e-5f);
 }
+
+// Issue 12, finding 5: a glossy dielectric's highlight inside a cone much
+// wider than it. A glTF plastic (F0 = 0.04) at roughness 0.1 picks its
+// specular lobe for only a few percent of BRDF samples, and the sample count
+// used to size the lobe as the hemisphere for such surfaces: one cone sample
+// per pixel, which found the 1e-3 sr highlight rarely (speckle). Sized from
+// the lobe itself, the count grows and the noise falls; both stay unbiased.
+TEST(VslIntegral, GlossyDielectricHighlightIsSampled) {
+  const Material plastic{"plastic_0.1", 0.0f, 0.1f, 0.0f};
+  // The light in the receiver's mirror direction, 1 m away, radius 0.15 m
+  // (a cone of 0.07 sr), itself diffuse.
+  const glm::vec3 w_o = unit(-0.5f, 0.0f, 1.0f);
+  const glm::vec3 mirror = unit(0.5f, 0.0f, 1.0f);
+  const Receiver r = receiver(plastic, w_o, glm::vec3(0.8f));
+  const VslLight L = surface_light(kDiffuse, mirror, 1.0f, 0.15f, unit(0.3f, 0.2f, -1.0f));
+  glm::vec3 axis;
+  const float sin2 = shader::vsl_cone(r, L, axis);
+  const uint32_t m = shader::vsl_sample_count(r, L, sin2, 1.0f);
+  EXPECT_GT(m, 4u) << "a cone ~70x wider than the highlight gets several samples";
+
+  const glm::dvec3 q = vsl_quadrature(r, L, 1e-7);
+  auto stats = [&](uint32_t samples, double& mean, double& rel_std) {
+    const int n = 4000;
+    double s = 0.0, s2 = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double v = shader::vsl_contribution(r, L, samples, shader::hash_u32(uint32_t(k) * 7919u + 3u)).x;
+      s += v;
+      s2 += v * v;
+    }
+    mean = s / n;
+    rel_std = std::sqrt(std::max(s2 / n - mean * mean, 0.0)) / mean;
+    EXPECT_NEAR(mean, q.x, 4.0 * rel_std * mean / std::sqrt(double(n))) << samples << " samples: biased";
+  };
+  double mean1, rel1, mean_m, rel_m;
+  stats(1u, mean1, rel1);
+  stats(m, mean_m, rel_m);
+  std::printf("plastic highlight in a 0.07 sr cone: 1 sample rel. std %.3f (the old count), %u samples %.3f\n", rel1,
+              m, rel_m);
+  EXPECT_LT(rel_m, 0.5 * rel1);
+  EXPECT_LT(rel_m, 0.5);  // measured 0.42 with 16 samples, 2.04 with the old single one
+}

@@ -1,0 +1,42 @@
+// Independent runs of the renderers for agreement tests: run k uses seed k
+// (light set, clustering, pixel and quadrature streams, path samples), so
+// runs are independent and every failure reproduces.
+#pragma once
+
+#include <vector>
+
+#include "core/image.h"
+#include "gpu/context.h"
+#include "host/path_tracer.h"
+#include "render/many_light.h"
+#include "render/path_tracer_settings.h"
+#include "scene/scene.h"
+
+namespace vsl::test {
+
+// The path tracer at the raster's pixel positions (pixel centres for one
+// sample per pixel), `spp` passes per run.
+inline std::vector<Image> pt_runs(const Scene& scene, RenderSettings s, int runs, int spp) {
+  const RayScene rays(scene);
+  std::vector<Image> out;
+  for (int k = 1; k <= runs; ++k) {
+    s.seed = std::uint64_t(k);
+    s.spp = spp;
+    PathTracerOptions o = path_tracer_options(s);
+    o.pixel_positions = 1;
+    out.push_back(path_trace(scene, rays, o).image);
+  }
+  return out;
+}
+
+// The GPU renderers (s.method), one sample per pixel.
+inline std::vector<Image> gpu_runs(Context& ctx, const Scene& scene, RenderSettings s, int runs) {
+  std::vector<Image> out;
+  for (int k = 1; k <= runs; ++k) {
+    s.seed = s.cluster_seed = std::uint64_t(k);
+    out.push_back(render(ctx, scene, s).image);
+  }
+  return out;
+}
+
+}  // namespace vsl::test
