@@ -4,6 +4,7 @@
 #include "core/sampling.h"
 #include "render/readback.h"
 #include "scene/camera.h"
+#include "shared/random.h"
 
 namespace vsl {
 
@@ -55,7 +56,10 @@ Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, Gbuf
         push.height = H;
         push.shadow_resolution = desc.shadow_resolution;
         push.normal_offset = s.normal_offset;
-        push.seed = uint32_t(s.seed);
+        // Each pass draws its own VSL sample streams (pass 0 keeps the seed's,
+        // which the CPU gather reproduces), so --spp averages independent
+        // quadratures as well as pixel positions.
+        push.seed = sample == 0 ? uint32_t(s.seed) : shader::hash_combine(uint32_t(s.seed), uint32_t(sample));
         push.clamp_max = s.clamp;
         push.vsl_multiplier = s.vsl_samples;
         timer.begin(cb, desc.shade_stage);

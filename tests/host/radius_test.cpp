@@ -2,11 +2,16 @@
 // mode, duplicates, too few lights, and the statistics.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.h"
 #include "host/radius.h"
 #include "host_scenes.h"
+#include "host/light_tracer.h"
+#include "host/ray_scene.h"
+#include "scene/builtin.h"
 
 using namespace vsl;
 using namespace vsl::host_test;
@@ -139,4 +144,47 @@ TEST(HostRadius, BadOptionsAndPositionsThrow) {
   o.scale = 1.0f;
   lights[4].p.y = NAN;
   EXPECT_THROW(assign_radii(lights, unit_scene(), o), Error);
+}
+
+// Issue 12, finding 4: the renderer sizes the indirect lights among
+// themselves. In the Cornell box a third of the records are samples on the
+// small emitter; counted as neighbours they shrank the radii of the indirect
+// lights on the walls and ceiling around it. assign_indirect_radii against a
+// brute-force k-th nearest distance over the indirect lights alone, and
+// radius 0 at bounce 0.
+TEST(HostRadius, IndirectLightsAreSizedAmongThemselves) {
+  const Scene scene = load_scene("cornell");
+  const RayScene rays(scene);
+  LightTraceOptions lo;
+  lo.target_lights = 3000;
+  std::vector<VirtualLight> lights = trace_lights(rays, scene, lo).lights;
+  RadiusOptions ro;
+  ro.k = 10;
+  ro.scale = 2.0f;
+  std::vector<VirtualLight> all = lights;
+  assign_radii(all, scene, ro);
+  assign_indirect_radii(lights, scene, ro);
+  std::vector<glm::vec3> indirect;
+  for (const VirtualLight& l : lights)
+    if (l.bounce > 0) indirect.push_back(l.p);
+  ASSERT_GT(indirect.size(), 1000u);
+  int changed = 0, checked = 0;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    if (lights[i].bounce == 0) {
+      EXPECT_EQ(lights[i].radius, 0.0f);
+      continue;
+    }
+    std::vector<float> d;
+    for (const glm::vec3& q : indirect) d.push_back(glm::distance(lights[i].p, q));
+    std::sort(d.begin(), d.end());  // d[0] is the light itself
+    const float expect = ro.scale * d[std::size_t(ro.k)];
+    if (expect > 0.0f) {
+      EXPECT_NEAR(lights[i].radius, expect, 1e-5f * expect) << "light " << i;
+      ++checked;
+    }
+    changed += std::abs(all[i].radius - lights[i].radius) > 1e-3f * lights[i].radius;
+  }
+  EXPECT_GT(checked, 1000);
+  std::printf("indirect radii: %d of %d change when the bounce-0 records count as neighbours\n", changed, checked);
+  EXPECT_GT(changed, 10) << "the stacked bounce-0 records would shrink radii near the light";
 }

@@ -15,6 +15,7 @@
 #include "shared/vsl_cases.h"
 #include "support/gpu.h"
 #include "support/image_stats.h"
+#include "support/adversarial_scenes.h"
 #include "support/scene_builder.h"
 
 using namespace vsl;
@@ -274,5 +275,109 @@ TEST(ManyLight, RowBatchingDoesNotChangeTheResult) {
   }
   ASSERT_GT(total, 0.0);
   EXPECT_LT(diff / total, 1e-6);
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// Issue 12, finding 7: --spp passes draw independent VSL sample streams, so
+// the quadrature noise falls as 1/spp in variance. Near spheres over a plane
+// (cones up to the hemisphere) against a reference with 16x the samples per
+// pass: 16 passes cut the MSE ~16x (they used to repeat one stream, and the
+// pixel jitter alone barely decorrelated it).
+TEST(ManyLight, SppAveragesIndependentQuadratures) {
+  const Scene scene = plane_scene();
+  const auto lights = hovering_lights(24, 4);
+  auto ctx = test::make_test_context();
+  RenderSettings s = small(32, 32);
+  s.method = Method::Vsl;
+  s.cols = 0;
+  s.spp = 16;
+  s.vsl_samples = 16.0f;
+  const Image reference = render_lights(*ctx, scene, s, lights).image;
+  s.vsl_samples = 1.0f;
+  const Image sixteen = render_lights(*ctx, scene, s, lights).image;
+  s.spp = 1;
+  const Image one = render_lights(*ctx, scene, s, lights).image;
+  const double e1 = mse(one, reference), e16 = mse(sixteen, reference);
+  std::printf("VSL quadrature MSE: 1 pass %.3g, 16 passes %.3g (ratio %.1f)\n", e1, e16, e1 / e16);
+  EXPECT_GT(e1 / e16, 8.0);
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// Issue 12, finding 6: the G-buffer keeps the vertex's bitangent sign, as
+// the path tracer and the light records do. A plane with mirrored UVs
+// (tangent w = -1) and a rotated anisotropic highlight: the GPU's column
+// shading matches the CPU's with the mirrored frame, and not the unmirrored
+// one (the sign turns the highlight the other way).
+TEST(ManyLight, GpuKeepsTheBitangentSign) {
+  Scene scene = plane_scene();
+  scene.materials[0].metallic = 1.0f;
+  scene.materials[0].roughness = 0.35f;
+  scene.materials[0].anisotropy_strength = 0.9f;
+  scene.materials[0].anisotropy_rotation = 0.7f;
+  for (Vertex& v : scene.vertices) v.tangent = glm::vec4(1.0f, 0.0f, 0.0f, -1.0f);
+  const auto lights = hovering_lights(48, 21);
+  auto ctx = test::make_test_context();
+  RenderSettings s = small(40, 32);
+  s.method = Method::Vpl;
+  s.cols = 0;
+  const Image gpu = render_lights(*ctx, scene, s, lights).image;
+  const Camera& cam = scene.cameras[0];
+  double err_mirrored = 0.0, err_plain = 0.0, total = 0.0;
+  for (int py = 0; py < s.height; ++py)
+    for (int px = 0; px < s.width; ++px) {
+      glm::vec3 o, d;
+      camera_ray(cam, s.width, s.height, px + 0.5f, py + 0.5f, o, d);
+      if (d.z >= 0.0f) continue;
+      const glm::vec3 x = o - d * (o.z / d.z);
+      if (std::abs(x.x) > 0.95f || std::abs(x.y) > 0.95f) continue;
+      for (float sign : {-1.0f, 1.0f}) {
+        const shader::Receiver rec = make_receiver(scene, 0, glm::vec3(scene.materials[0].base_color), x,
+                                                   glm::vec3(0, 0, 1), glm::vec4(1, 0, 0, sign), -d);
+        glm::dvec3 cpu(0.0);
+        for (const shader::VslLight& L : lights) cpu += glm::dvec3(shader::vpl_contribution(rec, L, false, 0.0f));
+        const double diff = std::abs(gpu.at(px, py)[0] - cpu.x);
+        (sign < 0.0f ? err_mirrored : err_plain) += diff;
+        if (sign < 0.0f) total += cpu.x;
+      }
+    }
+  std::printf("bitangent sign: mean |GPU - CPU| / mean CPU: mirrored frame %.2e, unmirrored %.2e\n",
+              err_mirrored / total, err_plain / total);
+  EXPECT_LT(err_mirrored / total, 1e-3);
+  EXPECT_GT(err_plain / total, 0.02) << "the sign must matter in this setup";
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// Issue 12, finding 3: a sun in the MRCS rows. Its row entries used to be
+// always shadowed (the lookup point lay past the row cube's far plane), so
+// its column read zero, joined the empty-norm cluster and was shaded only
+// when picked from it, with a huge weight. Now the rows see it: it is its
+// own cluster, shaded in every render, and one clustering already matches
+// brute force over the sunlit ground and the box's shadow.
+TEST(ManyLight, SunInMrcsRows) {
+  const Scene scene = test::sunlit_box_scene();
+  RenderSettings s = small(32, 32);
+  s.lights = 2000;
+  s.rows = 64;
+  s.cols = 32;
+  s.light_shadow_resolution = 128;
+  const auto lights = make_virtual_lights(scene, s);
+  auto ctx = test::make_test_context();
+  RenderSettings b = s;
+  b.cols = 0;
+  const Image brute = render_lights(*ctx, scene, b, lights).image;
+  double worst = 0.0;
+  for (int k = 1; k <= 4; ++k) {
+    s.cluster_seed = std::uint64_t(k);
+    const Image mrcs = render_lights(*ctx, scene, s, lights).image;
+    double num = 0.0, den = 0.0;
+    for (std::size_t i = 0; i < brute.rgba.size(); ++i)
+      if (i % 4 != 3) {
+        num += (double(mrcs.rgba[i]) - brute.rgba[i]) * (double(mrcs.rgba[i]) - brute.rgba[i]);
+        den += double(brute.rgba[i]) * brute.rgba[i];
+      }
+    worst = std::max(worst, num / den);
+  }
+  std::printf("sun in MRCS rows: worst relative squared error of one clustering %.3g\n", worst);
+  EXPECT_LT(worst, 0.01);
   EXPECT_EQ(ctx->validation_messages(), 0);
 }

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "host/path_tracer.h"
+#include "render/path_tracer_settings.h"
 #include "render/many_light.h"
 #include "render/renderer.h"
 #include "scene/builtin.h"
@@ -91,5 +92,37 @@ TEST(FurnaceScene, ReadsOneEverywhere) {
   EXPECT_EQ(img.count_nonfinite(), 0u);
   std::printf("furnace: VSL mean %.4f, path tracer %.4f\n", mean_rgb(img), mean_rgb(pt));
   EXPECT_NEAR(mean_rgb(img), 1.0, 0.05);
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// One --max-depth for every method (issue 12, finding 8): with paths of at
+// most D scattering events the furnace reads e (1 + a + ... + a^D), 0.75 for
+// D = 1 and 0.875 for D = 2, from the path tracer and from brute-force VPLs
+// alike (the light tracer used to stop at 8 bounces whatever the path
+// tracer's depth).
+TEST(FurnaceScene, MaxDepthIsOneLimitForEveryMethod) {
+  if (!shipped("furnace")) GTEST_SKIP() << "furnace.gltf not shipped";
+  const Scene scene = load_scene("furnace");
+  auto ctx = test::make_test_context();
+  for (int depth : {1, 2, 3}) {
+    double expect = 0.0;
+    for (int k = 0; k <= depth; ++k) expect += 0.5 * std::pow(0.5, k);
+    RenderSettings s;
+    s.width = s.height = 8;
+    s.quiet = true;
+    s.max_depth = depth;
+    const RayScene rays(scene);
+    PathTracerOptions o = path_tracer_options(s);
+    o.spp = 64;
+    const double pt = mean_rgb(path_trace(scene, rays, o).image);
+    s.method = Method::Vpl;
+    s.cols = 0;
+    s.lights = 3000;
+    s.light_shadow_resolution = 32;
+    const double vpl = mean_rgb(render_many(*ctx, scene, s).image);
+    std::printf("furnace, max depth %d: expected %.4f, path tracer %.4f, VPL %.4f\n", depth, expect, pt, vpl);
+    EXPECT_NEAR(pt, expect, 0.01) << depth;
+    EXPECT_NEAR(vpl, expect, 0.03) << depth;
+  }
   EXPECT_EQ(ctx->validation_messages(), 0);
 }

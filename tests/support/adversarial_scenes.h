@@ -12,8 +12,8 @@
 
 namespace vsl::test {
 
-inline Material lambert(glm::vec3 albedo, bool double_sided = false) {
-  Material m;
+inline vsl::Material lambert(glm::vec3 albedo, bool double_sided = false) {
+  vsl::Material m;
   m.base_color = glm::vec4(albedo, 1.0f);
   m.metallic = 0.0f;
   m.roughness = 1.0f;
@@ -22,16 +22,16 @@ inline Material lambert(glm::vec3 albedo, bool double_sided = false) {
   return m;
 }
 
-inline Material glossy(glm::vec3 base, float metallic, float roughness) {
-  Material m;
+inline vsl::Material glossy(glm::vec3 base, float metallic, float roughness) {
+  vsl::Material m;
   m.base_color = glm::vec4(base, 1.0f);
   m.metallic = metallic;
   m.roughness = roughness;
   return m;
 }
 
-inline Material emitter(float radiance) {
-  Material m = lambert(glm::vec3(0.0f));
+inline vsl::Material emitter(float radiance) {
+  vsl::Material m = lambert(glm::vec3(0.0f));
   m.emission = glm::vec3(radiance);
   return m;
 }
@@ -57,10 +57,10 @@ inline void add_axis_quad(Scene& s, int axis, float c, float a0, float a1, float
 }
 
 // A thin double-sided shelf (one quad, 1 x 1 m at y = 0.6) over a 3 x 3 m
-// Lambert floor, under a small area lamp at y = 1.6 facing down. The floor
-// under the shelf gets no direct light: only what the floor around it
-// reflects to the shelf's underside. The camera sits under the shelf,
-// looking down at that shadowed floor.
+// Lambert floor, under a small area lamp at y = 1.6 facing down. The shelf's
+// underside gets no direct light, only what the floor reflects up to it,
+// while its top, a few float ULPs away, is in full light. The camera sits
+// under the shelf, looking up at that underside, or above, at the scene.
 inline Scene thin_shelf_scene(bool camera_under_shelf) {
   Scene s;
   s.materials = {lambert(glm::vec3(0.7f)), lambert(glm::vec3(0.7f), true), emitter(30.0f)};
@@ -68,7 +68,7 @@ inline Scene thin_shelf_scene(bool camera_under_shelf) {
   add_axis_quad(s, 1, 0.6f, -0.5f, 0.5f, -0.5f, 0.5f, true, 1);   // shelf
   add_axis_quad(s, 1, 1.6f, -0.15f, 0.15f, -0.15f, 0.15f, false, 2);  // lamp, facing down
   s.cameras.push_back(camera_under_shelf
-                          ? look_at_camera({0.0f, 0.3f, 0.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, 1.0f)
+                          ? look_at_camera({0.0f, 0.1f, 0.0f}, {0.0f, 0.6f, 0.0f}, {0.0f, 0.0f, 1.0f}, 1.2f)
                           : look_at_camera({0.0f, 1.4f, 2.6f}, {0.0f, 0.2f, 0.0f}, {0.0f, 1.0f, 0.0f}, 0.9f));
   return s;
 }
@@ -133,6 +133,26 @@ inline Scene point_near_ceiling_scene() {
   p.intensity = 1.5f;
   s.lights.push_back(p);
   s.cameras.push_back(look_at_camera({0.0f, 1.0f, 0.95f}, {0.0f, 1.2f, -1.0f}, {0.0f, 1.0f, 0.0f}, 1.4f));
+  return s;
+}
+
+// A box on a ground plane under a sun, in view: the sun's direct light and
+// the box's shadow fill the image, its bounce the rest.
+inline Scene sunlit_box_scene() {
+  Scene s;
+  s.materials = {lambert(glm::vec3(0.5f)), glossy(glm::vec3(0.7f, 0.5f, 0.3f), 0.0f, 0.3f)};
+  add_axis_quad(s, 1, 0.0f, -3.0f, 3.0f, -3.0f, 3.0f, true, 0);  // ground
+  add_axis_quad(s, 1, 1.0f, -0.5f, 0.5f, -0.5f, 0.5f, true, 1);  // box top
+  add_axis_quad(s, 0, 0.5f, 0.0f, 1.0f, -0.5f, 0.5f, true, 1);    // +x side
+  add_axis_quad(s, 0, -0.5f, 0.0f, 1.0f, -0.5f, 0.5f, false, 1);  // -x side
+  add_axis_quad(s, 2, 0.5f, -0.5f, 0.5f, 0.0f, 1.0f, true, 1);    // +z side
+  add_axis_quad(s, 2, -0.5f, -0.5f, 0.5f, 0.0f, 1.0f, false, 1);  // -z side
+  PunctualLight sun;
+  sun.type = PunctualLight::Type::Directional;
+  sun.direction = glm::normalize(glm::vec3(0.4f, -0.8f, -0.3f));
+  sun.intensity = 3.0f;
+  s.lights.push_back(sun);
+  s.cameras.push_back(look_at_camera({1.5f, 2.5f, 3.5f}, {0.0f, 0.3f, 0.0f}, {0.0f, 1.0f, 0.0f}, 0.9f));
   return s;
 }
 
