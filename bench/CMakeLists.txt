@@ -9,3 +9,7 @@ set_target_properties(vsl-render-sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMA
 add_executable(vsl-tradeoff tradeoff.cpp)
 target_link_libraries(vsl-tradeoff PRIVATE vsl_render vsl_host)
 set_target_properties(vsl-tradeoff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_executable(vsl-consistency consistency.cpp)
+target_link_libraries(vsl-consistency PRIVATE vsl_render vsl_host)
+add_dependencies(vsl-consistency vsl_version)
+set_target_properties(vsl-consistency PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

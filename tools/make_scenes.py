@@ -2,6 +2,7 @@
 """Writes the shipped scenes as single-file glTF 2.0 assets.
 
     python3 tools/make_scenes.py [outdir]      (default: the repository's assets/)
+    python3 tools/make_scenes.py --demos DIR   the figures' demonstration scenes
 
 cornell and cornell-glossy are the published Cornell box (tools/scenes/cornell.py);
 tableau, hall, furnace and kitchen are procedural (tools/scenes/*.py). assets/README.md
@@ -19,7 +20,7 @@ import sys
 sys.dont_write_bytecode = True  # the regeneration test runs this from the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from scenes import cornell, furnace, hall, kitchen, tableau  # noqa: E402
+from scenes import caustic, cornell, furnace, hall, kitchen, tableau  # noqa: E402
 
 SCENES = [
     ("cornell.gltf", cornell.cornell),
@@ -29,13 +30,21 @@ SCENES = [
     ("furnace.gltf", furnace.scene),
     ("kitchen.gltf", kitchen.scene),
 ]
+# Demonstrations for the docs' figures, not built-ins: --demos DIR writes them.
+DEMOS = [("caustic.gltf", caustic.scene)]
 
 
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
-    outdir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "..", "assets")
+    args = sys.argv[1:]
+    scenes = SCENES
+    if args[:1] == ["--demos"]:
+        scenes, args = DEMOS, args[1:]
+        if not args:
+            sys.exit("make_scenes.py: --demos needs an output directory")
+    outdir = args[0] if args else os.path.join(here, "..", "assets")
     os.makedirs(outdir, exist_ok=True)
-    for name, build in SCENES:
+    for name, build in scenes:
         text = build()
         path = os.path.join(outdir, name)
         with open(path, "w", encoding="utf-8", newline="\n") as f:

@@ -135,6 +135,8 @@ int cmd_render(const Options& o) {
                      {"radius_k", rs.radius_k},
                      {"radius_scale", rs.radius_scale},
                      {"vsl_samples", rs.vsl_samples},
+                     {"vsl_crease", rs.vsl_crease},
+                     {"max_depth", rs.max_depth},
                      {"clamp", rs.clamp},
                      {"indirect_only", rs.indirect_only},
                      {"area_samples", rs.area_samples},

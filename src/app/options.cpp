@@ -117,7 +117,7 @@ std::string usage(const std::string& command) {
         "  --radius-k K         VSL radius from the K-th nearest light (default 10)\n"
         "  --radius-scale S     VSL radius = S * that distance (default 2)\n"
         "  --vsl-samples M      multiplier of the VSL sample count (default 1)\n"
-        "  --vsl-crease on|off  the authors' crease normalisation of the VSL (default off)\n"
+        "  --vsl-crease on|off  the authors' crease normalisation of the VSL (default on)\n"
         "  --clamp X            vpl-clamped: largest RGB contribution per light (default 0.01)\n"
         "  --indirect-only      leave out the direct light (bounce-0 lights)\n"
         "  --max-depth D        longest light path, in scattering events: 1 = direct\n"

@@ -20,7 +20,7 @@ struct GatherOptions {
   GatherMethod method = GatherMethod::Vsl;
   float clamp = 0.0f;             // VplClamped: largest RGB channel per light
   float sample_multiplier = 1.0f; // Vsl: times vsl_sample_count
-  bool crease = false;            // Vsl: the crease normalisation (shared/vsl.h)
+  bool crease = true;             // Vsl: the crease normalisation (shared/vsl.h), on as in RenderSettings
   bool indirect_only = false;     // skip bounce-0 lights
   std::uint32_t seed = 1;
 };

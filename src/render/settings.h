@@ -21,7 +21,10 @@ struct RenderSettings {
   int radius_k = 10;
   float radius_scale = 2.0f;    // measured with MRCS: docs/radius.md
   float vsl_samples = 1.0f;      // multiplier of the VSL sample count
-  bool vsl_crease = false;       // the authors' crease normalisation (shared/vsl.h)
+  // The authors' crease normalisation (shared/vsl.h, vsl_light_area). On:
+  // tools/consistency.sh measured the crease pixels' energy closer to the
+  // path tracer on all five shipped scenes, relMSE lower on four of them.
+  bool vsl_crease = true;
   float clamp = 0.01f;           // vpl-clamped: largest RGB channel per light
   bool indirect_only = false;    // drop the bounce-0 (direct) lights
   // Longest light path in scattering events (pbrt's maxdepth), the same for

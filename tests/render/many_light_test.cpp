@@ -109,8 +109,8 @@ TEST(ManyLight, GpuColumnsMatchCpuEvaluation) {
           if (method == Method::Vsl) {
             glm::vec3 axis;
             const float sin2 = shader::vsl_cone(rec, L, axis);
-            c = shader::vsl_contribution(rec, L, shader::vsl_sample_count(rec, L, sin2, s.vsl_samples),
-                                         light_stream(pixel, j, uint32_t(s.seed)));
+            c = shader::vsl_contribution(rec, shader::light_eval(L), shader::vsl_sample_count(rec, L, sin2, s.vsl_samples),
+                                         light_stream(pixel, j, uint32_t(s.seed)), s.vsl_crease);
           } else {
             c = shader::vpl_contribution(rec, L, method == Method::VplClamped,
                                          method == Method::VplClamped ? s.clamp : 0.0f);

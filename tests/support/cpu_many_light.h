@@ -11,6 +11,7 @@
 #include "host/gather.h"
 #include "host/pack_light.h"
 #include "host/texture_lookup.h"
+#include "render/settings.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
 
@@ -24,7 +25,8 @@ inline float scene_magnitude(const Scene& scene) {
 }
 
 inline Image cpu_many_light(const Scene& scene, const RayScene& rays, const std::vector<shader::VslLight>& lights,
-                            GatherMethod method, int width, int height, std::uint32_t seed, bool indirect_only = false) {
+                            GatherMethod method, int width, int height, std::uint32_t seed, bool indirect_only = false,
+                            bool crease = RenderSettings{}.vsl_crease) {
   const Camera cam = active_camera(scene);
   const float magnitude = scene_magnitude(scene);
   Image img(width, height);
@@ -45,6 +47,7 @@ inline Image cpu_many_light(const Scene& scene, const RayScene& rays, const std:
       g.method = method;
       g.seed = seed;
       g.indirect_only = indirect_only;
+      g.crease = crease;
       c += gather(rays, lights, r, sp.ng, std::uint32_t(y * width + x), g, magnitude);
       float* p = img.at(x, y);
       p[0] = float(c.x), p[1] = float(c.y), p[2] = float(c.z), p[3] = 1.0f;
