@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
     const Run runs[] = {{"vpl", Method::Vpl, 0, false},
                         {"vsl", Method::Vsl, 0, false},
                         {"vsl-crease", Method::Vsl, 0, true},
-                        {"vsl-mrcs", Method::Vsl, 300, false}};
+                        {"vsl-mrcs", Method::Vsl, 300, true}};  // the defaults
     for (const Run& r : runs) {
       RenderSettings s;
       s.width = s.height = res;

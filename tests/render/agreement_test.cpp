@@ -64,12 +64,15 @@ Scene shipped(const char* name) { return load_scene(name); }
 
 // The bounds are for this test's light counts and 128-texel shadow faces:
 // both biases shrink as lights are added and texels shrink (docs/consistency.md
-// has them at the defaults). Measured: the VSL within 0.82-1.0 of the VPL on
-// the shipped scenes (the Cornell boxes' block bases and creases lose most),
-// 0.6-1.0 in the sun room (few lights indoors, wide spheres); the GPU within
-// 0.5% of rays but where texels matter: tableau's contact shadows (8%, 2% at
-// 256 texels), hall's seats (4%), the sun room's zero-thickness junctions
-// (up to 28%: model walls with thickness, as the kitchen does).
+// has them at the defaults). Measured, region by region: the path tracer
+// within 0.94-1.06 of the VPLs (0.84-1.03 next to the point light, where
+// the path tracer's own noise is 5%); the VSL within 0.88-1.02 of the VPLs
+// on the shipped scenes (the Cornell boxes' block bases and creases, and
+// the kitchen, lose most) and 0.67-0.80 in the sun room (few lights indoors,
+// wide spheres); the GPU within 2% of rays but where texels matter:
+// tableau's contact shadows (7%, 2% at 256 texels), hall's seats (4%), the
+// sun room's zero-thickness junctions (27%: model walls with thickness, as
+// the kitchen does).
 std::vector<Case> cases() {
   //        name                 scene                               size spp  lights  vsl  visibility
   return {
