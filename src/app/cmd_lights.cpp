@@ -27,7 +27,7 @@ int cmd_lights(const Options& o) {
   lo.target_lights = o.lights;
   lo.seed = o.render.seed;
   lo.max_depth = light_tracer_depth(o.render.max_depth);
-  lo.count_directional = false;  // as the renderer counts them (render/many_light.cpp)
+  lo.merge_directional = true;  // as the renderer traces them (render/many_light.cpp)
   LightSet set = trace_lights(rays, scene, lo);
   const auto t1 = std::chrono::steady_clock::now();
   RadiusOptions ro;

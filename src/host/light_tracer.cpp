@@ -123,7 +123,7 @@ struct Batch {
 
 constexpr std::uint64_t kChunk = 512;
 
-Batch trace_batch(const Tracer& tracer, std::uint64_t first, std::uint64_t count, bool count_directional) {
+Batch trace_batch(const Tracer& tracer, std::uint64_t first, std::uint64_t count, bool merge_directional) {
   const std::size_t chunks = std::size_t((count + kChunk - 1) / kChunk);
   Batch b;
   b.lights.resize(chunks);
@@ -145,7 +145,7 @@ Batch trace_batch(const Tracer& tracer, std::uint64_t first, std::uint64_t count
                           tracer.trace(i, out);
                           n.push_back(std::uint32_t(out.size() - before));
                           std::uint32_t counted = n.back();
-                          if (!count_directional)
+                          if (merge_directional)
                             for (std::size_t r = before; r < out.size(); ++r)
                               counted -= out[r].kind == LightKind::Directional ? 1u : 0u;
                           k.push_back(counted);
@@ -177,6 +177,7 @@ LightSet trace_lights(const RayScene& rays, const Scene& scene, const LightTrace
   // the geometry) stops after max_paths paths.
   const std::uint64_t max_paths = 64 * target + 4096;
   std::uint64_t next = 0, counted = 0;
+  std::size_t suns = 0;  // merged directional records, kept at the front
   bool done = false;
   while (!done) {
     const std::uint64_t remaining = target - counted;
@@ -189,13 +190,27 @@ LightSet trace_lights(const RayScene& rays, const Scene& scene, const LightTrace
     }
     batch = std::min(batch, max_paths - next);
     Batch b;
-    arena.execute([&] { b = trace_batch(tracer, next, batch, options.count_directional); });
+    arena.execute([&] { b = trace_batch(tracer, next, batch, options.merge_directional); });
     for (std::size_t c = 0; c < b.lights.size() && !done; ++c) {
       std::size_t at = 0;
       for (std::size_t i = 0; i < b.counts[c].size(); ++i) {
         const std::uint32_t n = b.counts[c][i];
-        set.lights.insert(set.lights.end(), b.lights[c].begin() + std::ptrdiff_t(at),
-                          b.lights[c].begin() + std::ptrdiff_t(at + n));
+        for (std::size_t r = at; r < at + n; ++r) {
+          const VirtualLight& l = b.lights[c][r];
+          if (options.merge_directional && l.kind == LightKind::Directional) {
+            // Summed in path order: the same bits for every thread count.
+            auto it = std::find_if(set.lights.begin(), set.lights.begin() + std::ptrdiff_t(suns),
+                                   [&](const VirtualLight& d) { return d.n == l.n; });
+            if (it != set.lights.begin() + std::ptrdiff_t(suns)) {
+              it->phi += l.phi;
+            } else {
+              set.lights.insert(set.lights.begin() + std::ptrdiff_t(suns), l);
+              ++suns;
+            }
+          } else {
+            set.lights.push_back(l);
+          }
+        }
         at += n;
         counted += b.counted[c][i];
         ++next;

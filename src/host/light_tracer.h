@@ -35,17 +35,20 @@ namespace vsl {
 
 struct LightTraceOptions {
   std::uint64_t target_lights = 10000;  // stop after the first path that reaches it
-  // Whether a directional light's bounce-0 records count toward the target.
-  // The renderer merges them into one record per light (they differ only in
-  // a point that no estimator uses), so it counts the others only.
-  bool count_directional = true;
+  // Merge each directional light's bounce-0 records into one, which counts
+  // nothing toward the target. They differ only in their point on the
+  // beam's disk, which no estimator uses, so one record with their summed
+  // power is exact; a sun that mostly misses the scene then costs neither
+  // memory nor shadow maps for each path that left it.
+  bool merge_directional = false;
   std::uint64_t seed = 1;
   int max_depth = 31;  // bounces after leaving the source (light_tracer_depth(32))
   int threads = 0;    // 0 = all cores; the output does not depend on it
 };
 
 struct LightSet {
-  std::vector<VirtualLight> lights;  // path 0's records, then path 1's, ...
+  std::vector<VirtualLight> lights;  // the merged directional records first (merge_directional),
+                                     // then path 0's records, path 1's, ...
   glm::dvec3 emitted_power{0.0};     // sum of every source's RGB power (W)
   std::uint64_t paths = 0;           // P, the smallest count with counted lights >= target
                                      // (or 64 * target + 4096 paths, if fewer arise)

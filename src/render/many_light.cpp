@@ -53,7 +53,7 @@ std::vector<shader::VslLight> make_virtual_lights(const Scene& scene, const Rend
   lo.target_lights = s.lights;
   lo.seed = s.seed;
   lo.max_depth = light_tracer_depth(s.max_depth);
-  lo.count_directional = false;  // merged into one record per light below
+  lo.merge_directional = true;  // one record per sun (host/light_tracer.h)
   LightSet set = trace_lights(rays, scene, lo);
   RadiusOptions ro;
   ro.k = s.radius_k;
@@ -61,21 +61,8 @@ std::vector<shader::VslLight> make_virtual_lights(const Scene& scene, const Rend
   assign_indirect_radii(set.lights, scene, ro);
   std::vector<shader::VslLight> out;
   out.reserve(set.lights.size());
-  // A directional light's bounce-0 records differ only in their point on
-  // the beam's disk, which neither the contribution nor the shadow map uses:
-  // one record per light carries their sum (exact), so the sun costs one
-  // shadow map and one column, not one per path that left it.
-  std::vector<std::pair<glm::vec3, std::size_t>> suns;  // travel direction, index in out
   for (const VirtualLight& vl : set.lights) {
     if (s.indirect_only && vl.bounce == 0) continue;
-    if (vl.kind == LightKind::Directional) {
-      auto it = std::find_if(suns.begin(), suns.end(), [&](const auto& d) { return d.first == vl.n; });
-      if (it != suns.end()) {
-        out[it->second].phi += glm::vec4(vl.phi, 0.0f);
-        continue;
-      }
-      suns.emplace_back(vl.n, out.size());
-    }
     out.push_back(pack_light(vl, scene));  // bounce 0: radius 0, a VPL
   }
   return out;

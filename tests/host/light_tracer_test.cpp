@@ -14,6 +14,7 @@
 #include "host/texture_lookup.h"
 #include "host_scenes.h"
 #include "light_stats.h"
+#include "support/adversarial_scenes.h"
 #include "scene/builtin.h"
 
 using namespace vsl;
@@ -383,4 +384,32 @@ TEST(HostLightTracer, RecordsCarryTheTexturedBaseColour) {
       ASSERT_EQ(l.base_color.z, 0.0f);
     }
   }
+}
+
+// The renderer's merging of a sun's bounce-0 records (merge_directional):
+// one record per directional light, first in the set, carrying the sun's
+// whole power (every path of a scene lit only by it starts there), and the
+// target counts the other records only; the same bits for 1 and 2 threads.
+TEST(HostLightTracer, DirectionalRecordsMergeIntoOne) {
+  const Scene s = test::sunlit_box_scene();
+  const RayScene rays(s);
+  LightTraceOptions o;
+  o.target_lights = 2000;
+  o.merge_directional = true;
+  const LightSet set = trace_lights(rays, s, o);
+  ASSERT_FALSE(set.lights.empty());
+  EXPECT_EQ(set.lights[0].kind, LightKind::Directional);
+  std::size_t directional = 0, others = 0;
+  for (const VirtualLight& l : set.lights) (l.kind == LightKind::Directional ? directional : others)++;
+  EXPECT_EQ(directional, 1u);
+  EXPECT_GE(others, 2000u);
+  const glm::dvec3 power = punctual_power(s.lights[0], s.bounds);
+  EXPECT_NEAR(set.lights[0].phi.x / power.x, 1.0, 1e-4);
+  o.threads = 1;
+  const LightSet one = trace_lights(rays, s, o);
+  o.threads = 2;
+  const LightSet two = trace_lights(rays, s, o);
+  ASSERT_EQ(one.lights.size(), two.lights.size());
+  EXPECT_EQ(one.lights[0].phi, two.lights[0].phi);
+  EXPECT_EQ(one.paths, two.paths);
 }
