@@ -80,7 +80,9 @@ def main():
         "- **relMSE**: mean of (x - r)^2 / (r^2 + 0.01) over pixels and RGB (`vsl compare`).",
         "",
         "The path tracer and the VPLs are unbiased: their energy is 1 but for noise (the",
-        "VPL's is heavy-tailed: rare bright splotches). The VSL trades that noise for a",
+        "VPL's is heavy-tailed: rare bright splotches; the kitchen's reference keeps some",
+        "path-tracing noise too, which sets a floor under every method's relMSE there).",
+        "The VSL trades the VPL's noise for a",
         "bias that is mostly a loss of light where surfaces meet (README, \"What the",
         "estimators leave out\"), which the crease normalisation partly restores.",
         "",
@@ -96,6 +98,29 @@ def main():
                          f"{float(r['seconds']):.1f} | {float(r['energy']):.3f} | {float(r['crease_energy']):.3f} | "
                          f"{100 * float(r['crease_fraction']):.0f} % | {float(r['relmse']):.5f} |")
     lines.append("")
+    # The crease normalisation's measurement, from the same runs.
+    cmp = []
+    better_e = better_m = 0
+    for scene, rows in scenes.items():
+        by = {r["method"]: r for r in rows}
+        if "vsl" not in by or "vsl-crease" not in by:
+            continue
+        off, on = by["vsl"], by["vsl-crease"]
+        e0, e1 = float(off["crease_energy"]), float(on["crease_energy"])
+        m0, m1 = float(off["relmse"]), float(on["relmse"])
+        cmp.append(f"{scene} {e0:.3f} -> {e1:.3f} (relMSE {m0:.5f} -> {m1:.5f})")
+        better_e += abs(1.0 - e1) < abs(1.0 - e0)
+        better_m += m1 < m0
+    if cmp:
+        lines += ["## The crease normalisation",
+                  "",
+                  "Brute-force VSLs without and with it, crease pixels' energy (relMSE of the whole image): " +
+                  "; ".join(cmp) + ".",
+                  "",
+                  f"It brings the crease pixels closer to the reference in {better_e} of {len(cmp)} scenes and "
+                  f"lowers the relMSE in {better_m}, so it is on by default (`--vsl-crease on`; off for the "
+                  "plain pi r^2 normalisation of the method's equations).",
+                  ""]
     for scene, rows in scenes.items():
         png = os.path.join(a.images, f"consistency-{scene}.png")
         image_row(a.directory, scene, rows, png)
