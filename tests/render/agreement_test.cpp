@@ -123,13 +123,7 @@ TEST_P(Agreement, PathTracerVplAndVsl) {
   };
   const std::vector<Estimate> pt = test::region_estimates(test::pt_runs(scene, s, kPtRuns, c.pt_spp), rs);
   const double t_pt = lap();
-  std::vector<Image> vpl_runs;
-  for (int k = 1; k <= kVplRuns; ++k) {
-    s.seed = std::uint64_t(k);
-    vpl_runs.push_back(test::cpu_many_light(scene, rays, make_virtual_lights(scene, s), GatherMethod::Vpl, c.size,
-                                            c.size, std::uint32_t(k)));
-  }
-  const std::vector<Estimate> vpl = test::region_estimates(vpl_runs, rs);
+  const std::vector<Estimate> vpl = test::region_estimates(test::cpu_vpl_runs(scene, s, kVplRuns), rs);
   const double t_vpl = lap();
 
   std::vector<Image> vsl_runs;

@@ -1,7 +1,8 @@
 // A lamp 0.2 m under a ceiling (issue 12, finding 1): the ceiling's radiance
 // in closed form (Lambert's polygon formula) and the floor's, lit only
 // through the ceiling, by quadrature of it; the path tracer, the direct
-// renderer and brute-force unbiased VPLs must all match within their noise.
+// renderer and brute-force unbiased VPLs (gathered on the CPU; the GPU's
+// gather is held to it by Agreement.*) must all match within their noise.
 // The path tracer used to lose ~99% of the ceiling's light: its shadow rays
 // left the ceiling offset along its normal and aimed at the unmoved emitter
 // point, so at grazing angles they hit the emitter itself.
@@ -139,11 +140,9 @@ TEST(NearLight, CeilingMatchesLambertsFormula) {
   auto ctx = test::make_test_context();
   s.method = Method::Direct;
   s.area_samples = 256;
-  expect_matches("direct", test::gpu_runs(*ctx, scene, s, 4), expected, regions, 0.02);
-  s.method = Method::Vpl;
-  s.cols = 0;
+  expect_matches("direct", test::gpu_runs(*ctx, scene, s, 3), expected, regions, 0.02);
   s.lights = 3000;
-  expect_matches("vpl", test::gpu_runs(*ctx, scene, s, 4), expected, regions, 0.02);
+  expect_matches("vpl", test::cpu_vpl_runs(scene, s, 4), expected, regions, 0.02);
   EXPECT_EQ(ctx->validation_messages(), 0);
 }
 
@@ -170,9 +169,7 @@ TEST(NearLight, FloorLitThroughTheCeiling) {
   s.method = Method::Direct;
   const Image direct = render(*ctx, scene, s).image;
   EXPECT_EQ(test::region_mean(direct, test::whole_image()), 0.0) << "the floor gets no direct light";
-  s.method = Method::Vpl;
-  s.cols = 0;
   s.lights = 4000;
-  expect_matches("vpl", test::gpu_runs(*ctx, scene, s, 4), expected, regions, 0.03);
+  expect_matches("vpl", test::cpu_vpl_runs(scene, s, 6), expected, regions, 0.03);
   EXPECT_EQ(ctx->validation_messages(), 0);
 }

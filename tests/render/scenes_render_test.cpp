@@ -14,6 +14,7 @@
 #include "render/renderer.h"
 #include "scene/builtin.h"
 #include "support/gpu.h"
+#include "support/estimators.h"
 #include "support/image_stats.h"
 
 using namespace vsl;
@@ -103,7 +104,6 @@ TEST(FurnaceScene, ReadsOneEverywhere) {
 TEST(FurnaceScene, MaxDepthIsOneLimitForEveryMethod) {
   if (!shipped("furnace")) GTEST_SKIP() << "furnace.gltf not shipped";
   const Scene scene = load_scene("furnace");
-  auto ctx = test::make_test_context();
   for (int depth : {1, 2, 3}) {
     double expect = 0.0;
     for (int k = 0; k <= depth; ++k) expect += 0.5 * std::pow(0.5, k);
@@ -115,14 +115,10 @@ TEST(FurnaceScene, MaxDepthIsOneLimitForEveryMethod) {
     PathTracerOptions o = path_tracer_options(s);
     o.spp = 64;
     const double pt = mean_rgb(path_trace(scene, rays, o).image);
-    s.method = Method::Vpl;
-    s.cols = 0;
     s.lights = 3000;
-    s.light_shadow_resolution = 32;
-    const double vpl = mean_rgb(render_many(*ctx, scene, s).image);
+    const double vpl = mean_rgb(test::cpu_vpl_runs(scene, s, 1)[0]);
     std::printf("furnace, max depth %d: expected %.4f, path tracer %.4f, VPL %.4f\n", depth, expect, pt, vpl);
     EXPECT_NEAR(pt, expect, 0.01) << depth;
     EXPECT_NEAR(vpl, expect, 0.03) << depth;
   }
-  EXPECT_EQ(ctx->validation_messages(), 0);
 }

@@ -11,6 +11,7 @@
 #include "render/many_light.h"
 #include "render/path_tracer_settings.h"
 #include "scene/scene.h"
+#include "support/cpu_many_light.h"
 
 namespace vsl::test {
 
@@ -35,6 +36,20 @@ inline std::vector<Image> gpu_runs(Context& ctx, const Scene& scene, RenderSetti
   for (int k = 1; k <= runs; ++k) {
     s.seed = s.cluster_seed = std::uint64_t(k);
     out.push_back(render(ctx, scene, s).image);
+  }
+  return out;
+}
+
+// Brute-force VPLs gathered on the CPU with ray-traced visibility (no
+// shadow-map bias), one light set per run: the renderer's own light sets
+// (make_virtual_lights honours s.lights, s.max_depth, s.indirect_only).
+inline std::vector<Image> cpu_vpl_runs(const Scene& scene, RenderSettings s, int runs) {
+  const RayScene rays(scene);
+  std::vector<Image> out;
+  for (int k = 1; k <= runs; ++k) {
+    s.seed = std::uint64_t(k);
+    out.push_back(cpu_many_light(scene, rays, make_virtual_lights(scene, s), GatherMethod::Vpl, s.width, s.height,
+                                 std::uint32_t(k), s.indirect_only));
   }
   return out;
 }
