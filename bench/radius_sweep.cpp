@@ -25,7 +25,7 @@
 #include "host/pack_light.h"
 #include "host/radius.h"
 #include "host/ray_scene.h"
-#include "host/texture_lookup.h"
+#include "scene/texture_lookup.h"
 #include "scene/camera.h"
 #include "scene/builtin.h"
 #include "shared/vsl.h"
@@ -53,8 +53,7 @@ std::vector<Point> camera_points(const Scene& scene, const RayScene& rays, int c
     const SurfacePoint sp = surface_at(scene, hit, d);
     if (sp.material < 0 || scene.materials[std::size_t(sp.material)].emissive()) continue;
     const Material& m = scene.materials[std::size_t(sp.material)];
-    const glm::vec3 base(base_color_at(scene, m, sp.uv));
-    pts.push_back({make_receiver(scene, sp.material, base, sp.p, sp.ns, sp.tangent, -d), sp.ng});
+    pts.push_back({make_receiver(scene, sp, -d), sp.ng});
   }
   return pts;
 }

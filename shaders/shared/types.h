@@ -8,13 +8,24 @@
 
 VSL_BEGIN
 
+// One texture slot of a material (scene TextureRef): uv' = (dot(u.xyz,
+// (uv, 1)), dot(v.xyz, (uv, 1))) from TEXCOORD_(u.w); present if v.w > 0.5.
+struct GpuTextureRef {
+  vec4 u;
+  vec4 v;
+};
+
 // A material as the G-buffer pass reads it (scene Material, flattened).
 struct GpuMaterial {
   vec4 base_color;      // linear RGBA factor
   vec4 emission;        // rgb radiance, w: 1 if double-sided
   vec4 params;          // metallic, roughness, anisotropy strength, anisotropy rotation
   vec4 specular;        // rgb specular colour factor, w: specular factor
-  vec4 extra;           // x: ior, y: 1 if it has a base-colour texture
+  vec4 extra;           // x: ior, y: alpha cutoff (< 0: opaque), z: normal scale, w: unused
+  GpuTextureRef base_tex;      // sRGB
+  GpuTextureRef mr_tex;        // linear: B metallic, G roughness
+  GpuTextureRef normal_tex;    // linear
+  GpuTextureRef emissive_tex;  // sRGB
 };
 
 // A light that is shadow-mapped: punctual lights and point samples on area
@@ -119,6 +130,10 @@ VSL_END
 #define GBUF_BIND_MATERIALS 0
 #define GBUF_SET_MATERIAL 1
 #define GBUF_BIND_BASE_TEXTURE 0
+#define GBUF_BIND_MR_TEXTURE 1
+#define GBUF_BIND_NORMAL_TEXTURE 2
+#define GBUF_BIND_EMISSIVE_TEXTURE 3
+#define GBUF_TEXTURE_COUNT 4
 
 // Shadow pass bindings.
 #define SHADOW_BIND_LIGHTS 0

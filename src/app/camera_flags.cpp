@@ -1,6 +1,8 @@
 #include <cmath>
+#include <cstdio>
 
 #include "app/commands.h"
+#include "scene/builtin.h"
 #include "scene/camera.h"
 
 namespace vsl {
@@ -18,6 +20,13 @@ void apply_camera_flags(const Options& o, Scene& scene) {
   cam.from_file = false;
   if (scene.cameras.empty()) scene.cameras.push_back(cam);
   else scene.cameras[0] = cam;
+}
+
+Scene load_for_command(const Options& o) {
+  Scene s = load_scene(o.scene);
+  apply_camera_flags(o, s);
+  for (const std::string& w : s.warnings) std::fprintf(stderr, "vsl: warning: %s\n", w.c_str());
+  return s;
 }
 
 }  // namespace vsl

@@ -19,7 +19,7 @@ namespace vsl {
 
 int cmd_lights(const Options& o) {
   if (!o.json.empty()) check_writable(o.json);
-  const Scene scene = load_scene(o.scene);
+  const Scene scene = load_for_command(o);
   const auto t0 = std::chrono::steady_clock::now();
   const RayScene rays(scene);
   LightTraceOptions lo;

@@ -81,8 +81,7 @@ int cmd_render(const Options& o) {
   check_writable(o.png);
   if (!o.stats.empty()) check_writable(o.stats);
 
-  Scene scene = load_scene(o.scene);
-  apply_camera_flags(o, scene);
+  Scene scene = load_for_command(o);
   const double t_load = seconds_since(t0);
 
   const bool cpu = o.render.method == Method::Pt;

@@ -14,11 +14,7 @@ namespace vsl {
 int cmd_view(const Options& o) {
   ViewerConfig c;
   c.scene_name = o.scene;
-  c.load = [&o]() {
-    Scene s = load_scene(o.scene);
-    apply_camera_flags(o, s);
-    return s;
-  };
+  c.load = [&o]() { return load_for_command(o); };
   c.render = o.render;
   c.exposure = o.exposure;
   c.frames = o.frames;

@@ -23,6 +23,11 @@ ContextOptions context_options(const Options& o);
 // --look-at / --fov replace the scene's first camera.
 void apply_camera_flags(const Options& o, Scene& scene);
 
+// Loads SCENE for a command: the scene, its camera flags applied, and its
+// warnings (what it asks for that vsl does not model) on stderr, one line
+// each, "vsl: warning: <path>: <object>: <what>".
+Scene load_for_command(const Options& o);
+
 // 0 when the validation layer was quiet, else prints the count and returns 3.
 int validation_status(int messages);
 

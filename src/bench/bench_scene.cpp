@@ -61,7 +61,7 @@ ShadingWork shading_work(const Scene& plane, const std::vector<shader::VslLight>
       const glm::vec3 p = o + d * (-o.y / d.y);
       if (std::abs(p.x) > 1.0f || std::abs(p.z) > 1.0f) continue;  // background: no receiver
       const shader::Receiver r =
-          make_receiver(plane, 0, glm::vec3(m.base_color), p, {0.0f, 1.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 1.0f}, -d);
+          make_receiver(plane, 0, p, {0.0f, 1.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 1.0f}, -d);
       for (const shader::VslLight& L : lights) {
         ++w.pairs;
         if (method != Method::Vsl || !(L.p_radius.w > 0.0f)) {

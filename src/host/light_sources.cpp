@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "host/ray_scene.h"
+#include "scene/surface_material.h"
 
 namespace vsl {
 
@@ -141,6 +142,13 @@ Emission sample_emission(const Scene& scene, const SourceTable& table, Pcg32& rn
       // Uniform on the triangle (square-root parametrisation).
       const float su = std::sqrt(u1);
       r.p = (1.0f - su) * a + (su * (1.0f - u2)) * b + (su * u2) * c;
+      // A textured emitter: the power this triangle was chosen by is its
+      // mean over the triangle; this point carries its own radiance.
+      const Material& em = scene.materials[std::size_t(et.material)];
+      if (em.emissive_texture.present()) {
+        const glm::vec3 le = emission_at(scene, em, triangle_attributes(scene, et.triangle, su * (1.0f - u2), su * u2));
+        r.phi *= le / glm::max(et.mean_emission, glm::vec3(1e-30f));
+      }
       glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
       const float u4 = rng.uniform();
       if (scene.materials[std::size_t(et.material)].double_sided && u4 < 0.5f) n = -n;

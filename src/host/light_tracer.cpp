@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "core/random.h"
 #include "host/light_sources.h"
-#include "host/texture_lookup.h"
+#include "scene/surface_material.h"
 #include "shared/brdf.h"
 
 namespace vsl {
@@ -59,18 +59,20 @@ struct Tracer {
       // w_in's side. The shading normal is used unless w_in lies below its
       // horizon (bumpy interpolated normals); then the geometric one is, so
       // that every record has dot(n, w_in) > 0 and a BRDF that sees w_in.
-      glm::vec3 n = sp.ns;
+      // (Cut-out holes never get here: RayScene's filter lets rays through them.)
+      const SurfaceMaterial sm = evaluate_material(scene, m, attributes_of(sp, sp.ns));
+      glm::vec3 n = sm.normal;
       if (!(glm::dot(n, w_in) > 0.0f)) n = sp.ng;
       if (!(glm::dot(n, w_in) > 0.0f)) return;  // exactly grazing
-      const glm::vec3 base = glm::vec3(base_color_at(scene, m, sp.uv));
+      const glm::vec3 base = sm.base_color;
       glm::vec4 tangent = sp.tangent;
       const float tl = glm::length(glm::vec3(tangent));
       tangent = tl > 1e-20f && std::isfinite(tl)
                     ? glm::vec4(glm::vec3(tangent) / tl, tangent.w)
                     : glm::vec4(1.0f, 0.0f, 0.0f, tangent.w);
 
-      if (is_black(m, base)) return;
-      if (!is_perfect_mirror(m)) {
+      if (is_black(m, sm.metallic, base)) return;
+      if (!is_perfect_mirror(sm.metallic, sm.roughness)) {
         VirtualLight r;
         r.kind = LightKind::Surface;
         r.p = sp.p;
@@ -80,6 +82,8 @@ struct Tracer {
         r.material = sp.material;
         r.bounce = bounce;
         r.base_color = base;
+        r.metallic = sm.metallic;
+        r.roughness = sm.roughness;
         r.tangent = tangent;
         out.push_back(r);
       }
@@ -87,7 +91,7 @@ struct Tracer {
 
       // The renderer's BRDF construction, so light and shading agree.
       const shader::BrdfParams bp =
-          shader::make_brdf_params(base, m.metallic, m.roughness, m.anisotropy_strength, m.ior,
+          shader::make_brdf_params(base, sm.metallic, sm.roughness, m.anisotropy_strength, m.ior,
                                    m.specular, m.specular_color);
       const shader::Frame fr =
           shader::make_frame(n, glm::vec3(tangent), tangent.w, m.anisotropy_rotation);

@@ -28,6 +28,7 @@
 #include <glm/glm.hpp>
 
 #include "host/ray_scene.h"
+#include "scene/surface_material.h"
 #include "host/virtual_light.h"
 #include "scene/scene.h"
 
@@ -64,14 +65,15 @@ LightSet trace_lights(const RayScene& rays, const Scene& scene, const LightTrace
 // record reaches the eye after b + 1 of them.
 inline int light_tracer_depth(int max_depth) { return max_depth - 1; }
 
-// A perfect mirror hosts no virtual light (its BRDF is a delta).
-inline bool is_perfect_mirror(const Material& m) { return m.metallic >= 1.0f && m.roughness <= 0.02f; }
+// A perfect mirror hosts no virtual light (its BRDF is a delta): metallic
+// and roughness as evaluated at the point (textures applied).
+inline bool is_perfect_mirror(float metallic, float roughness) { return metallic >= 1.0f && roughness <= 0.02f; }
 
 // A surface whose BRDF is zero for every pair of directions (a black
 // dielectric with no specular lobe) hosts no virtual light either: it would
 // light nothing, and the path ends there.
-inline bool is_black(const Material& m, const glm::vec3& base_color) {
-  return m.metallic <= 0.0f && m.specular <= 0.0f && base_color.x <= 0.0f && base_color.y <= 0.0f &&
+inline bool is_black(const Material& m, float metallic, const glm::vec3& base_color) {
+  return metallic <= 0.0f && m.specular <= 0.0f && base_color.x <= 0.0f && base_color.y <= 0.0f &&
          base_color.z <= 0.0f;
 }
 

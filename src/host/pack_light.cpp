@@ -18,8 +18,8 @@ shader::VslLight pack_light(const VirtualLight& vl, const Scene& scene) {
   L.extra = glm::vec4(1.5f, 1.0f, float(vl.bounce), 0.0f);
   if (vl.kind == LightKind::Surface && vl.material >= 0) {
     const Material& m = scene.materials[std::size_t(vl.material)];
-    L.w_in = glm::vec4(vl.w_in, m.metallic);
-    L.phi.w = m.roughness;
+    L.w_in = glm::vec4(vl.w_in, vl.metallic);
+    L.phi.w = vl.roughness;
     L.base = glm::vec4(vl.base_color, m.anisotropy_strength);
     L.tangent = glm::vec4(glm::vec3(vl.tangent), m.anisotropy_rotation);
     L.specular = glm::vec4(m.specular_color, m.specular);
@@ -33,17 +33,30 @@ shader::VslLight pack_light(const VirtualLight& vl, const Scene& scene) {
   return L;
 }
 
-shader::Receiver make_receiver(const Scene& scene, int material, glm::vec3 base_color, glm::vec3 x,
-                               glm::vec3 n, glm::vec4 tangent, glm::vec3 w_o) {
-  const Material& m = scene.materials[std::size_t(material)];
+shader::Receiver make_receiver(const Material& m, const SurfaceMaterial& sm, glm::vec3 x, glm::vec4 tangent,
+                               glm::vec3 w_o) {
   shader::Receiver r;
   r.x = x;
   r.w_o = w_o;
-  r.brdf = shader::make_brdf_params(base_color, m.metallic, m.roughness, m.anisotropy_strength, m.ior,
+  r.brdf = shader::make_brdf_params(sm.base_color, sm.metallic, sm.roughness, m.anisotropy_strength, m.ior,
                                     m.specular, m.specular_color);
-  r.frame = shader::make_frame(n, glm::vec3(tangent), tangent.w < 0.0f ? -1.0f : 1.0f,
+  r.frame = shader::make_frame(sm.normal, glm::vec3(tangent), tangent.w < 0.0f ? -1.0f : 1.0f,
                                m.anisotropy_rotation);
   return r;
+}
+
+shader::Receiver make_receiver(const Scene& scene, const SurfacePoint& sp, glm::vec3 w_o) {
+  const Material& m = scene.materials[std::size_t(sp.material)];
+  return make_receiver(m, evaluate_material(scene, m, attributes_of(sp, sp.ns)), sp.p, sp.tangent, w_o);
+}
+
+shader::Receiver make_receiver(const Scene& scene, int material, glm::vec3 x, glm::vec3 n, glm::vec4 tangent,
+                               glm::vec3 w_o) {
+  const Material& m = scene.materials[std::size_t(material)];
+  SurfaceAttributes a;
+  a.normal = n;
+  a.tangent = tangent;
+  return make_receiver(m, evaluate_material(scene, m, a), x, tangent, w_o);
 }
 
 }  // namespace vsl

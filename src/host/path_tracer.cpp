@@ -11,7 +11,7 @@
 #include "core/random.h"
 #include "core/sampling.h"
 #include "host/light_sources.h"
-#include "host/texture_lookup.h"
+#include "scene/surface_material.h"
 #include "scene/camera.h"
 #include "shared/brdf.h"
 
@@ -34,7 +34,9 @@ float power_heuristic(float a, float b) {
   return a2 + b2 > 0.0f ? a2 / (a2 + b2) : 0.0f;
 }
 
-glm::vec3 triangle_point(const Scene& s, std::uint32_t tri, float u1, float u2, glm::vec3& ng, float& area) {
+// A uniform point on triangle tri; b1, b2 its barycentrics (Embree's u, v).
+glm::vec3 triangle_point(const Scene& s, std::uint32_t tri, float u1, float u2, glm::vec3& ng, float& area,
+                         float& b1, float& b2) {
   const glm::vec3 a = s.vertices[s.indices[3 * tri]].position;
   const glm::vec3 b = s.vertices[s.indices[3 * tri + 1]].position;
   const glm::vec3 c = s.vertices[s.indices[3 * tri + 2]].position;
@@ -42,7 +44,9 @@ glm::vec3 triangle_point(const Scene& s, std::uint32_t tri, float u1, float u2, 
   area = 0.5f * glm::length(n);
   ng = area > 0.0f ? n / (2.0f * area) : glm::vec3(0, 0, 1);
   const float su = std::sqrt(u1);
-  return (1.0f - su) * a + su * (1.0f - u2) * b + su * u2 * c;
+  b1 = su * (1.0f - u2);
+  b2 = su * u2;
+  return (1.0f - su) * a + b1 * b + b2 * c;
 }
 
 // Emitted radiance of a surface hit toward -dir, respecting sidedness.
@@ -50,7 +54,7 @@ glm::vec3 emitted(const Scene& s, const SurfacePoint& sp) {
   if (sp.material < 0) return glm::vec3(0.0f);
   const Material& m = s.materials[std::size_t(sp.material)];
   if (!m.emissive() || (!sp.front && !m.double_sided)) return glm::vec3(0.0f);
-  return m.emission;
+  return emission_at(s, m, attributes_of(sp, sp.ns));
 }
 
 // The solid-angle density with which NEE picks the emitter point `sp` seen
@@ -88,8 +92,8 @@ glm::vec3 next_event(const Scene& s, const RayScene& rays, const Lights& L, cons
     case LightSource::Type::Triangle: {
       const EmissiveTriangle& et = L.table.triangles[std::size_t(src.index)];
       glm::vec3 nl;
-      float area;
-      const glm::vec3 p = triangle_point(s, et.triangle, rng.uniform(), rng.uniform(), nl, area);
+      float area, b1, b2;
+      const glm::vec3 p = triangle_point(s, et.triangle, rng.uniform(), rng.uniform(), nl, area, b1, b2);
       glm::vec3 d = p - x;
       const float d2 = glm::dot(d, d);
       if (!(d2 > 0.0f) || !(area > 0.0f)) return glm::vec3(0.0f);
@@ -99,7 +103,7 @@ glm::vec3 next_event(const Scene& s, const RayScene& rays, const Lights& L, cons
       if (m.double_sided) cos_l = std::abs(cos_l);
       if (cos_l <= 0.0f) return glm::vec3(0.0f);
       pdf_light = p_src / area * d2 / cos_l;
-      radiance = m.emission / pdf_light;
+      radiance = emission_at(s, m, triangle_attributes(s, et.triangle, b1, b2)) / pdf_light;
       delta = false;
       // The shadow ray ends just off the emitter, on x's side of it.
       target = offset_ray_origin(p, glm::dot(nl, x - p) >= 0.0f ? nl : -nl, L.magnitude);
@@ -163,11 +167,11 @@ glm::vec3 trace_path(const Scene& s, const RayScene& rays, const Lights& L, glm:
     }
     if (depth == max_depth || sp.material < 0) break;
     const Material& m = s.materials[std::size_t(sp.material)];
-    const glm::vec3 base(base_color_at(s, m, sp.uv));
-    const shader::BrdfParams bp =
-        shader::make_brdf_params(base, m.metallic, m.roughness, m.anisotropy_strength, m.ior, m.specular, m.specular_color);
+    const SurfaceMaterial sm = evaluate_material(s, m, attributes_of(sp, sp.ns));
+    const shader::BrdfParams bp = shader::make_brdf_params(sm.base_color, sm.metallic, sm.roughness,
+                                                           m.anisotropy_strength, m.ior, m.specular, m.specular_color);
     const shader::Frame fr =
-        shader::make_frame(sp.ns, glm::vec3(sp.tangent), sp.tangent.w < 0.0f ? -1.0f : 1.0f, m.anisotropy_rotation);
+        shader::make_frame(sm.normal, glm::vec3(sp.tangent), sp.tangent.w < 0.0f ? -1.0f : 1.0f, m.anisotropy_rotation);
     const glm::vec3 w_o = -d;
     const glm::vec3 x = sp.p;
     if (!indirect_only || depth >= 1) radiance += beta * next_event(s, rays, L, x, sp.ng, bp, fr, w_o, rng, rays_cast);

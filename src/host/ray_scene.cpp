@@ -7,6 +7,8 @@
 #include <embree3/rtcore.h>
 
 #include "core/error.h"
+#include "scene/surface_material.h"
+#include "scene/texture_lookup.h"
 
 namespace vsl {
 
@@ -29,11 +31,17 @@ bool finite3(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+// Embree's filter for intersection and occlusion queries: a hit on a
+// cut-out's hole (alpha below its cutoff) is no hit.
+void cutout_filter(const RTCFilterFunctionNArguments* args);
+
 }  // namespace
 
 struct RayScene::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
+  const Scene* source = nullptr;          // for cut-outs' alpha
+  std::vector<int> material_of;           // per triangle, when cut-outs exist
   std::string last_message;  // from the error callback (build time only)
 
   static void on_error(void* self, RTCError, const char* message) {
@@ -91,6 +99,16 @@ RayScene::RayScene(const Scene& scene) : impl_(std::make_unique<Impl>()) {
     for (std::size_t i = 0; i < scene.vertices.size(); ++i)
       std::memcpy(pos + 3 * i, &scene.vertices[i].position, 3 * sizeof(float));
     std::memcpy(idx, scene.indices.data(), scene.indices.size() * sizeof(std::uint32_t));
+    bool cutouts = false;
+    for (const Material& m : scene.materials) cutouts = cutouts || m.alpha_mode != AlphaMode::Opaque;
+    if (cutouts) {
+      impl_->source = &scene;
+      impl_->material_of.resize(triangles_);
+      for (std::size_t t = 0; t < triangles_; ++t) impl_->material_of[t] = material_of_triangle(scene, std::uint32_t(t));
+      rtcSetGeometryUserData(geom, impl_.get());
+      rtcSetGeometryIntersectFilterFunction(geom, &cutout_filter);
+      rtcSetGeometryOccludedFilterFunction(geom, &cutout_filter);
+    }
     rtcCommitGeometry(geom);
     rtcAttachGeometry(impl_->scene, geom);  // geometry id 0
     rtcReleaseGeometry(geom);
@@ -101,6 +119,27 @@ RayScene::RayScene(const Scene& scene) : impl_(std::make_unique<Impl>()) {
 }
 
 RayScene::~RayScene() = default;
+
+namespace {
+
+void cutout_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* impl = static_cast<const RayScene::Impl*>(args->geometryUserPtr);
+  const Scene& scene = *impl->source;
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const unsigned tri = RTCHitN_primID(args->hit, args->N, i);
+    const int mi = tri < impl->material_of.size() ? impl->material_of[tri] : -1;
+    if (mi < 0) continue;
+    const Material& m = scene.materials[std::size_t(mi)];
+    if (m.alpha_mode == AlphaMode::Opaque) continue;
+    const SurfaceAttributes a =
+        triangle_attributes(scene, tri, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i));
+    const float alpha = (m.base_color * sample_ref(scene, m.base_color_texture, a.uv0, a.uv1, true) * a.color).a;
+    if (alpha_cut(m, alpha)) args->valid[i] = 0;
+  }
+}
+
+}  // namespace
 
 bool RayScene::intersect(const glm::vec3& o, const glm::vec3& d, float tmax, Hit& hit) const {
   RTCIntersectContext ctx;
@@ -207,6 +246,8 @@ SurfacePoint surface_at(const Scene& scene, const Hit& hit, const glm::vec3& ray
   s.ns = ns;
 
   s.uv = w0 * A.uv + w1 * B.uv + w2 * C.uv;
+  s.uv1 = w0 * A.uv1 + w1 * B.uv1 + w2 * C.uv1;
+  s.color = w0 * A.color + w1 * B.color + w2 * C.color;
   s.tangent = glm::vec4(w0 * glm::vec3(A.tangent) + w1 * glm::vec3(B.tangent) +
                             w2 * glm::vec3(C.tangent),
                         A.tangent.w < 0.0f ? -1.0f : 1.0f);

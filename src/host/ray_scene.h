@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/scene.h"
+#include "scene/surface_material.h"
 
 namespace vsl {
 
@@ -23,9 +24,12 @@ struct Hit {
 
 class RayScene {
  public:
-  // Copies the positions and indices it needs: the Scene may go away later
-  // (surface_at still needs it). Throws vsl::Error on an Embree error
-  // ("Embree: RTC_ERROR_...: message") or an index out of range.
+  // Copies the positions and indices it needs, so the Scene may go away
+  // later (surface_at still needs it) unless a material is a cut-out (alpha
+  // MASK or BLEND): then every query lets rays through the holes (an Embree
+  // filter evaluates the material's alpha at the hit), and the Scene must
+  // outlive this. Throws vsl::Error on an Embree error ("Embree:
+  // RTC_ERROR_...: message") or an index out of range.
   explicit RayScene(const Scene& scene);
   ~RayScene();
   RayScene(const RayScene&) = delete;
@@ -46,8 +50,9 @@ class RayScene {
 
   std::size_t triangle_count() const { return triangles_; }
 
+  struct Impl;  // Embree's objects (ray_scene.cpp; public for its filter callback)
+
  private:
-  struct Impl;
   std::unique_ptr<Impl> impl_;
   std::size_t triangles_ = 0;
 };
@@ -59,6 +64,8 @@ struct SurfacePoint {
   glm::vec3 ns{0.0f};  // unit interpolated normal, on the same side as ng
                        // (the geometric normal where it is degenerate or NaN)
   glm::vec2 uv{0.0f};
+  glm::vec2 uv1{0.0f};
+  glm::vec4 color{1.0f};  // COLOR_0
   glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // interpolated xyz (not renormalised
                                              // to ns; make_frame does that), w of v0
   int material = -1;   // Scene::materials index; -1 if no primitive holds it
@@ -71,6 +78,18 @@ struct SurfacePoint {
 // the G-buffer does), then negated again only if it still disagrees with ng
 // (vertex normals wound against the triangle).
 SurfacePoint surface_at(const Scene& scene, const Hit& hit, const glm::vec3& ray_dir);
+
+// A ray hit's attributes, shading normal `n` (sp.ns, or the geometric normal
+// where the caller needs it).
+inline SurfaceAttributes attributes_of(const SurfacePoint& sp, glm::vec3 n) {
+  SurfaceAttributes a;
+  a.uv0 = sp.uv;
+  a.uv1 = sp.uv1;
+  a.color = sp.color;
+  a.normal = n;
+  a.tangent = sp.tangent;
+  return a;
+}
 
 // Material of a triangle (the primitive holding it), -1 if none does.
 int material_of_triangle(const Scene& scene, std::uint32_t triangle);

@@ -23,8 +23,8 @@ enum class LightKind : std::uint8_t {
 // records are uniform points of that disk, each carrying an equal share.
 struct VirtualLight {
   glm::vec3 p{0.0f};     // position (Directional: a point of the beam's disk, see below)
-  glm::vec3 n{0.0f};     // Surface: unit shading normal on the side the light arrived
-                         // from (the geometric one where w_in is below the shading
+  glm::vec3 n{0.0f};     // Surface: unit shading normal (normal-mapped) on the side the light
+                         // arrived from (the geometric one where w_in is below the shading
                          // horizon), so dot(n, w_in) > 0. AreaSample: unit geometric
                          // normal of the emitting side. Spot: cone axis. Directional:
                          // travel direction. Point: zero (no axis).
@@ -37,7 +37,9 @@ struct VirtualLight {
   LightKind kind = LightKind::Surface;
   // Surface: the BRDF inputs at p that are not in the material table
   // (other kinds keep the defaults).
-  glm::vec3 base_color{0.0f};  // base colour with its texture applied
+  glm::vec3 base_color{0.0f};  // base colour with its texture and COLOR_0 applied
+  float metallic = 0.0f;       // with the metallic-roughness texture applied
+  float roughness = 1.0f;
   glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // interpolated vertex tangent at p (xyz unit,
                                              // not yet orthogonal to n: make_frame does
                                              // that; w bitangent sign)

@@ -6,7 +6,7 @@
 
 namespace vsl::shader {
 
-static_assert(sizeof(GpuMaterial) == 80);
+static_assert(sizeof(GpuMaterial) == 208 && offsetof(GpuMaterial, base_tex) == 80);
 static_assert(sizeof(GpuLight) == 64 && offsetof(GpuLight, shadow) == 48);
 static_assert(sizeof(GpuShadowView) == 16);
 static_assert(sizeof(GbufferPush) == 80 && offsetof(GbufferPush, material) == 64);
@@ -15,6 +15,7 @@ static_assert(sizeof(ShadePush) == 64 && offsetof(ShadePush, normal_offset) == 4
 static_assert(sizeof(RowPush) == 80 && offsetof(RowPush, row_count) == 32);
 static_assert(sizeof(ShadePush) <= 128, "push constants: 128 bytes on lavapipe");
 // The vertex layout the raster pipelines read (render/gbuffer_pass.cpp).
-static_assert(sizeof(Vertex) == 48 && offsetof(Vertex, tangent) == 32);
+static_assert(sizeof(Vertex) == 72 && offsetof(Vertex, tangent) == 32 && offsetof(Vertex, uv1) == 48 &&
+              offsetof(Vertex, color) == 56);
 
 }  // namespace vsl::shader

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/random.h"
+#include "scene/surface_material.h"
 
 namespace vsl {
 
@@ -93,7 +94,9 @@ std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, 
     GpuLight L{};
     L.position = glm::vec4(p + offset * n, float(LIGHT_AREA_SAMPLE));
     L.axis = glm::vec4(n, 0.0f);
-    L.intensity = glm::vec4(m.emission * float(sides * et.area / (p_t * area_samples)), 0.0f);
+    // The point's own radiance (a textured emitter varies over the triangle).
+    const glm::vec3 le = emission_at(scene, m, triangle_attributes(scene, et.triangle, su * (1.0f - v), su * v));
+    L.intensity = glm::vec4(le * float(sides * et.area / (p_t * area_samples)), 0.0f);
     cube_range(scene, p, L);
     out.push_back(L);
   }

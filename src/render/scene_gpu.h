@@ -1,8 +1,12 @@
 // The scene on the GPU: one vertex and one index buffer for everything, the
-// material table, and one descriptor set per material for its texture
-// (lavapipe cannot index sampler arrays dynamically).
+// material table, and one descriptor set per material for its four texture
+// slots (lavapipe cannot index sampler arrays dynamically). A texture is
+// uploaded as sRGB, as linear, or both, as its roles need; each gets the
+// sampler of its wrap modes.
 #pragma once
 
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "gpu/handle.h"
@@ -27,9 +31,11 @@ class SceneGpu {
   Buffer vertices_;
   Buffer indices_;
   Buffer materials_;
-  std::vector<Image2D> textures_;
-  Image2D white_;
-  Sampler sampler_;
+  std::vector<Image2D> srgb_;    // per Scene texture, when a colour role uses it
+  std::vector<Image2D> linear_;  // per Scene texture, when a data role uses it
+  Image2D white_srgb_;
+  Image2D white_linear_;
+  std::map<std::pair<Wrap, Wrap>, Sampler> samplers_;
   DescriptorSetLayout material_layout_;
   DescriptorPool pool_;
   std::vector<VkDescriptorSet> material_sets_;

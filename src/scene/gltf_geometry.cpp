@@ -147,6 +147,15 @@ bool read_primitive(const Ctx& ctx, const tinygltf::Model& m, int mesh, int prim
   const std::size_t n = out->positions.size();
   if (attr("NORMAL") >= 0) out->normals = read_floats<3>(ctx, m, attr("NORMAL"), "NORMAL");
   if (attr("TEXCOORD_0") >= 0) out->uvs = read_floats<2>(ctx, m, attr("TEXCOORD_0"), "TEXCOORD_0");
+  if (attr("TEXCOORD_1") >= 0) out->uvs1 = read_floats<2>(ctx, m, attr("TEXCOORD_1"), "TEXCOORD_1");
+  if (attr("COLOR_0") >= 0) {
+    const int c = attr("COLOR_0");
+    if (m.accessors[std::size_t(c)].type == TINYGLTF_TYPE_VEC4) {
+      out->colors = read_floats<4>(ctx, m, c, "COLOR_0");
+    } else {
+      for (const glm::vec3& v : read_floats<3>(ctx, m, c, "COLOR_0")) out->colors.emplace_back(v, 1.0f);
+    }
+  }
   // Without normals the spec says: flat normals, and ignore the tangents.
   if (attr("TANGENT") >= 0 && !out->normals.empty())
     out->tangents = read_floats<4>(ctx, m, attr("TANGENT"), "TANGENT");
@@ -195,6 +204,8 @@ void append_primitive(const Ctx& ctx, const LocalPrimitive& prim, const glm::dma
     if (!std::isfinite(v.position.x + v.position.y + v.position.z))
       ctx.fail("scene", "a world-space position overflows float");
     if (!prim.uvs.empty()) v.uv = prim.uvs[i];
+    if (!prim.uvs1.empty()) v.uv1 = prim.uvs1[i];
+    if (!prim.colors.empty()) v.color = glm::clamp(prim.colors[i], 0.0f, 1.0f);
     if (!flat) v.normal = safe_normalize(cof * prim.normals[i], glm::vec3(0.0f, 0.0f, 1.0f));
     return v;
   };

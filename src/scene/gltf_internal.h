@@ -18,7 +18,7 @@ namespace vsl::gltf {
 // The extensions vsl understands; any other in extensionsRequired is refused.
 inline constexpr const char* kSupportedExtensions[] = {
     "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_anisotropy",
-    "KHR_materials_ior", "KHR_materials_specular"};
+    "KHR_materials_ior", "KHR_materials_specular", "KHR_texture_transform"};
 
 // Caps that keep a small hostile file (e.g. one mesh instanced by many nodes)
 // from exhausting memory.
@@ -84,6 +84,8 @@ struct LocalPrimitive {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;   // empty: generate flat normals
   std::vector<glm::vec2> uvs;       // empty: none
+  std::vector<glm::vec2> uvs1;      // TEXCOORD_1; empty: none
+  std::vector<glm::vec4> colors;    // COLOR_0 as RGBA (A = 1 for VEC3); empty: white
   std::vector<glm::vec4> tangents;  // empty: generate
   std::vector<std::uint32_t> indices;
 };

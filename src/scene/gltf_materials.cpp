@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <tuple>
 
 #include "scene/gltf_internal.h"
 
@@ -94,10 +95,110 @@ Texture decode(const Ctx& ctx, const tinygltf::Model& m, int index) {
   return out;
 }
 
+// glTF sampler wrap codes (GL enums).
+Wrap wrap_of(const Ctx& ctx, int sampler_index, int code, const char* which) {
+  switch (code) {
+    case 10497: return Wrap::Repeat;
+    case 33071: return Wrap::Clamp;
+    case 33648: return Wrap::Mirror;
+  }
+  ctx.fail(name("sampler", std::size_t(sampler_index)), which, " ", code,
+           " is not REPEAT (10497), CLAMP_TO_EDGE (33071) or MIRRORED_REPEAT (33648)");
+}
+
+// Decoded images (one decode per glTF image) and the Scene textures made of
+// them with each sampler's addressing.
+struct Textures {
+  const Ctx& ctx;
+  const tinygltf::Model& model;
+  Scene* scene;
+  std::map<int, Texture> decoded;                        // glTF image -> pixels
+  std::map<std::tuple<int, Wrap, Wrap>, int> made;       // (image, wrap s, wrap t) -> Scene::textures
+
+  int texture(int gltf_texture) {
+    const tinygltf::Texture& t = model.textures[std::size_t(gltf_texture)];
+    Wrap ws = Wrap::Repeat, wt = Wrap::Repeat;
+    if (t.sampler >= 0) {
+      const tinygltf::Sampler& smp = model.samplers[std::size_t(t.sampler)];
+      ws = wrap_of(ctx, t.sampler, smp.wrapS, "wrapS");
+      wt = wrap_of(ctx, t.sampler, smp.wrapT, "wrapT");
+    }
+    const auto key = std::make_tuple(t.source, ws, wt);
+    const auto it = made.find(key);
+    if (it != made.end()) return it->second;
+    auto d = decoded.find(t.source);
+    if (d == decoded.end()) d = decoded.emplace(t.source, decode(ctx, model, gltf_texture)).first;
+    Texture tex = d->second;
+    tex.wrap_s = ws;
+    tex.wrap_t = wt;
+    scene->textures.push_back(std::move(tex));
+    return made[key] = int(scene->textures.size() - 1);
+  }
+};
+
+// A textureInfo (index, texCoord, extensions) into a TextureRef, with
+// KHR_texture_transform.
+TextureRef texture_ref(const MatCtx& mc, Textures& textures, int index, int texcoord,
+                       const tinygltf::ExtensionMap& extensions, const char* role) {
+  TextureRef r;
+  if (index < 0) return r;
+  r.texture = textures.texture(index);
+  r.texcoord = texcoord;
+  const auto it = extensions.find("KHR_texture_transform");
+  if (it != extensions.end() && it->second.IsObject()) {
+    const tinygltf::Value& x = it->second;
+    const std::string what = cat(role, ".KHR_texture_transform");
+    auto num = [&](const tinygltf::Value& v, const std::string& key) {
+      if (!v.IsNumber()) mc.ctx.fail(mc.obj, what, ".", key, " is not a number");
+      return mc.number(cat(what, ".", key), v.GetNumberAsDouble(), -FLT_MAX, FLT_MAX);
+    };
+    auto vec2 = [&](const char* key, glm::vec2 fallback) {
+      if (!x.Has(key)) return fallback;
+      const tinygltf::Value& v = x.Get(key);
+      if (!v.IsArray() || v.ArrayLen() != 2) mc.ctx.fail(mc.obj, what, ".", key, " needs 2 numbers");
+      return glm::vec2(num(v.Get(0), cat(key, "[0]")), num(v.Get(1), cat(key, "[1]")));
+    };
+    const glm::vec2 offset = vec2("offset", glm::vec2(0.0f)), scale = vec2("scale", glm::vec2(1.0f));
+    const float rot = x.Has("rotation") ? num(x.Get("rotation"), "rotation") : 0.0f;
+    if (x.Has("texCoord")) {
+      const tinygltf::Value& v = x.Get("texCoord");
+      if (!v.IsNumber()) mc.ctx.fail(mc.obj, what, ".texCoord is not a number");
+      r.texcoord = int(v.GetNumberAsDouble());
+    }
+    // uv' = offset + R scale uv, R turning the UVs counter-clockwise as the
+    // extension's example reads (offset [0, 1], rotation pi/2, scale 0.5:
+    // the lower-left quadrant, turned): u' = c u + s v, v' = -s u + c v.
+    const float c = std::cos(rot), sn = std::sin(rot);
+    r.row_u = glm::vec3(c * scale.x, sn * scale.y, offset.x);
+    r.row_v = glm::vec3(-sn * scale.x, c * scale.y, offset.y);
+  }
+  if (r.texcoord < 0 || r.texcoord > 1)
+    mc.ctx.fail(mc.obj, role, " uses TEXCOORD_", r.texcoord, " (vsl reads TEXCOORD_0 and TEXCOORD_1)");
+  return r;
+}
+
+// Material extensions vsl reads, and those it loads but cannot model, with
+// what it does instead (one warning per material and extension).
+const std::map<std::string, const char*>& approximated() {
+  static const std::map<std::string, const char*> m = {
+      {"KHR_materials_transmission", "rendered opaque"},
+      {"KHR_materials_volume", "no volume: rendered as a surface"},
+      {"KHR_materials_clearcoat", "no clearcoat layer: the base layer alone"},
+      {"KHR_materials_sheen", "no sheen lobe"},
+      {"KHR_materials_iridescence", "no thin-film iridescence"},
+      {"KHR_materials_dispersion", "no dispersion"},
+      {"KHR_materials_diffuse_transmission", "rendered opaque"},
+      {"KHR_materials_unlit", "lit like any metallic-roughness material"},
+      {"KHR_materials_pbrSpecularGlossiness", "its metallic-roughness fallback is used"},
+      {"KHR_materials_variants", "the default material is used"},
+  };
+  return m;
+}
+
 }  // namespace
 
 void convert_materials(const Ctx& ctx, const tinygltf::Model& model, Scene* scene) {
-  std::map<int, int> texture_of_image;  // glTF image -> Scene::textures
+  Textures textures{ctx, model, scene, {}, {}};
   for (std::size_t i = 0; i < model.materials.size(); ++i) {
     const tinygltf::Material& g = model.materials[i];
     const MatCtx mc{ctx, name("material", i)};
@@ -135,20 +236,37 @@ void convert_materials(const Ctx& ctx, const tinygltf::Model& model, Scene* scen
     m.specular = ext_number(mc, spec, kSpec, "specularFactor", 1.0f, 0, 1);
     m.specular_color = ext_vec3(mc, spec, kSpec, "specularColorFactor", glm::vec3(1.0f), 0, DBL_MAX);
 
-    const tinygltf::TextureInfo& base = pbr.baseColorTexture;
-    if (base.index >= 0) {
-      if (base.texCoord != 0)
-        ctx.fail(mc.obj, "baseColorTexture uses TEXCOORD_", base.texCoord, " (only TEXCOORD_0 is supported)");
-      const int image = model.textures[std::size_t(base.index)].source;
-      const auto it = texture_of_image.find(image);
-      if (it != texture_of_image.end()) {
-        m.base_color_texture = it->second;
-      } else {
-        scene->textures.push_back(decode(ctx, model, base.index));
-        m.base_color_texture = int(scene->textures.size() - 1);
-        texture_of_image[image] = m.base_color_texture;
-      }
+    m.base_color_texture = texture_ref(mc, textures, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                                       pbr.baseColorTexture.extensions, "baseColorTexture");
+    m.metallic_roughness_texture =
+        texture_ref(mc, textures, pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                    pbr.metallicRoughnessTexture.extensions, "metallicRoughnessTexture");
+    m.normal_texture = texture_ref(mc, textures, g.normalTexture.index, g.normalTexture.texCoord,
+                                   g.normalTexture.extensions, "normalTexture");
+    m.normal_scale = mc.number("normalTexture.scale", g.normalTexture.scale, -FLT_MAX, FLT_MAX);
+    m.emissive_texture = texture_ref(mc, textures, g.emissiveTexture.index, g.emissiveTexture.texCoord,
+                                     g.emissiveTexture.extensions, "emissiveTexture");
+    // occlusionTexture: baked ambient occlusion has no place in global
+    // illumination (the renderer computes occlusion); ignored (README).
+
+    if (g.alphaMode == "MASK") {
+      m.alpha_mode = AlphaMode::Mask;
+      m.alpha_cutoff = mc.number("alphaCutoff", g.alphaCutoff, 0, DBL_MAX);
+    } else if (g.alphaMode == "BLEND") {
+      m.alpha_mode = AlphaMode::Blend;
+    } else if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty()) {
+      ctx.fail(mc.obj, "alphaMode '", g.alphaMode, "' is not OPAQUE, MASK or BLEND");
     }
+
+    const std::string shown = g.name.empty() ? mc.obj : cat(mc.obj, " '", g.name, "'");
+    for (const auto& [ext, value] : g.extensions) {
+      const auto it = approximated().find(ext);
+      if (it != approximated().end())
+        scene->warnings.push_back(cat(ctx.path, ": ", shown, ": ", ext, " is not modelled: ", it->second));
+    }
+    if (m.alpha_mode == AlphaMode::Blend)
+      scene->warnings.push_back(cat(ctx.path, ": ", shown,
+                                    ": alphaMode BLEND is rendered as MASK at alpha 0.5 (no transparency)"));
     scene->materials.push_back(m);
   }
 }

@@ -137,9 +137,12 @@ void check_attribute(const Ctx& ctx, const tinygltf::Model& m, int index, const 
   } else if (attr == "TANGENT") {
     ok = f && a.type == TINYGLTF_TYPE_VEC4;
     want = "float VEC4";
-  } else if (attr == "TEXCOORD_0") {
+  } else if (attr == "TEXCOORD_0" || attr == "TEXCOORD_1") {
     ok = (f || unorm) && a.type == TINYGLTF_TYPE_VEC2;
     want = "VEC2 of float or normalized unsigned byte/short";
+  } else if (attr == "COLOR_0") {
+    ok = (f || unorm) && (a.type == TINYGLTF_TYPE_VEC3 || a.type == TINYGLTF_TYPE_VEC4);
+    want = "VEC3 or VEC4 of float or normalized unsigned byte/short";
   } else {
     return;  // not read
   }

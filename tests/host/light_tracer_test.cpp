@@ -11,7 +11,7 @@
 #include "host/light_sources.h"
 #include "host/light_tracer.h"
 #include "host/ray_scene.h"
-#include "host/texture_lookup.h"
+#include "scene/texture_lookup.h"
 #include "host_scenes.h"
 #include "light_stats.h"
 #include "support/adversarial_scenes.h"
@@ -374,7 +374,7 @@ TEST(HostLightTracer, RecordsCarryTheTexturedBaseColour) {
   t.width = t.height = 1;
   t.rgba8 = {255, 128, 0, 255};
   s.textures.push_back(t);
-  s.materials[0].base_color_texture = 0;
+  s.materials[0].base_color_texture.texture = 0;
   s.lights.push_back(point_light());
   const LightSet set = trace(s, 1000);
   for (const VirtualLight& l : set.lights) {

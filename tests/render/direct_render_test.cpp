@@ -78,7 +78,7 @@ PlaneScene make_plane_scene(bool occluder,
     ps.texel_left = glm::vec3(srgb_to_linear(L[0]), srgb_to_linear(L[1]), srgb_to_linear(L[2]));
     ps.texel_right = glm::vec3(srgb_to_linear(R[0]), srgb_to_linear(R[1]), srgb_to_linear(R[2]));
     ps.scene.textures.push_back(t);
-    ps.scene.materials[0].base_color_texture = 0;
+    ps.scene.materials[0].base_color_texture.texture = 0;
     ps.scene.materials[0].base_color = glm::vec4(1.0f);
   }
   add_quad(ps.scene, glm::vec3(0.0f), 1.0f, 0);

@@ -99,8 +99,7 @@ TEST(ManyLight, GpuColumnsMatchCpuEvaluation) {
         if (d.z >= 0.0f) continue;
         const glm::vec3 x = o - d * (o.z / d.z);
         if (std::abs(x.x) > 0.95f || std::abs(x.y) > 0.95f) continue;
-        const shader::Receiver rec = make_receiver(scene, 0, glm::vec3(scene.materials[0].base_color), x,
-                                                   glm::vec3(0, 0, 1), glm::vec4(1, 0, 0, 1), -d);
+        const shader::Receiver rec = make_receiver(scene, 0, x, glm::vec3(0, 0, 1), glm::vec4(1, 0, 0, 1), -d);
         glm::dvec3 cpu(0.0);
         const uint32_t pixel = uint32_t(py * s.width + px);
         for (uint32_t j = 0; j < lights.size(); ++j) {
@@ -331,8 +330,7 @@ TEST(ManyLight, GpuKeepsTheBitangentSign) {
       const glm::vec3 x = o - d * (o.z / d.z);
       if (std::abs(x.x) > 0.95f || std::abs(x.y) > 0.95f) continue;
       for (float sign : {-1.0f, 1.0f}) {
-        const shader::Receiver rec = make_receiver(scene, 0, glm::vec3(scene.materials[0].base_color), x,
-                                                   glm::vec3(0, 0, 1), glm::vec4(1, 0, 0, sign), -d);
+        const shader::Receiver rec = make_receiver(scene, 0, x, glm::vec3(0, 0, 1), glm::vec4(1, 0, 0, sign), -d);
         glm::dvec3 cpu(0.0);
         for (const shader::VslLight& L : lights) cpu += glm::dvec3(shader::vpl_contribution(rec, L, false, 0.0f));
         const double diff = std::abs(gpu.at(px, py)[0] - cpu.x);

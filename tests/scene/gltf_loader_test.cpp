@@ -184,8 +184,8 @@ TEST(GltfLoader, TexturedMaterialDecodesToRgba8) {
   EXPECT_EQ(t.height, 2);
   const std::vector<std::uint8_t> want = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
   EXPECT_EQ(t.rgba8, want);  // RGB PNG expanded to RGBA
-  EXPECT_EQ(s.materials[0].base_color_texture, 0);
-  EXPECT_EQ(s.materials[1].base_color_texture, 0);
+  EXPECT_EQ(s.materials[0].base_color_texture.texture, 0);
+  EXPECT_EQ(s.materials[1].base_color_texture.texture, 0);
   EXPECT_TRUE(s.any_texture());
   // Normalized unsigned short UVs.
   ASSERT_EQ(s.primitives.size(), 2u);

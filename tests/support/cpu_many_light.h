@@ -10,7 +10,7 @@
 #include "core/image.h"
 #include "host/gather.h"
 #include "host/pack_light.h"
-#include "host/texture_lookup.h"
+#include "scene/surface_material.h"
 #include "render/settings.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
@@ -40,9 +40,8 @@ inline Image cpu_many_light(const Scene& scene, const RayScene& rays, const std:
       if (sp.material < 0) continue;
       const Material& m = scene.materials[std::size_t(sp.material)];
       glm::dvec3 c(0.0);
-      if (!indirect_only && (sp.front || m.double_sided)) c += glm::dvec3(m.emission);
-      const shader::Receiver r =
-          make_receiver(scene, sp.material, glm::vec3(base_color_at(scene, m, sp.uv)), sp.p, sp.ns, sp.tangent, -d);
+      if (!indirect_only && (sp.front || m.double_sided)) c += glm::dvec3(emission_at(scene, m, attributes_of(sp, sp.ns)));
+      const shader::Receiver r = make_receiver(scene, sp, -d);
       GatherOptions g;
       g.method = method;
       g.seed = seed;
