@@ -143,16 +143,17 @@ Scene load_gltf(const std::string& path) {
           }
           material = default_material;
         }
-        // A texture reads a UV set the primitive must have (the glTF validator's
-        // "texcoord attribute not present").
+        // A texture that reads a UV set the primitive lacks (the glTF
+        // validator's error, but files have it): UV (0, 0), with a warning.
         const Material& mat = scene.materials[std::size_t(material)];
         const std::pair<const char*, const TextureRef*> slots[] = {
             {"baseColorTexture", &mat.base_color_texture}, {"metallicRoughnessTexture", &mat.metallic_roughness_texture},
             {"normalTexture", &mat.normal_texture}, {"emissiveTexture", &mat.emissive_texture}};
         for (const auto& [role, ref] : slots)
           if (ref->present() && (ref->texcoord == 1 ? prim.uvs1.empty() : prim.uvs.empty()))
-            ctx.fail(prim_name(std::size_t(node.mesh), p), "material ", material, "'s ", role, " reads TEXCOORD_",
-                     ref->texcoord, ", which the primitive does not have");
+            scene.warnings.push_back(cat(ctx.path, ": ", prim_name(std::size_t(node.mesh), p), ": material ", material,
+                                         "'s ", role, " reads TEXCOORD_", ref->texcoord,
+                                         ", which the primitive does not have: its texel at UV (0, 0) is used"));
         append_primitive(ctx, prim, world, material, &scene);
       }
     }

@@ -348,9 +348,9 @@ def malformed():
         materials=[{"extensions": {"KHR_materials_anisotropy": {"anisotropyStrength": 2}}}]), material=0)
     out["base_color_range.gltf"] = tri(lambda d: d.update(
         materials=[{"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, -0.5]}}]), material=0)
-    out["texcoord1.gltf"] = tri(lambda d: d.update(
+    out["texcoord2.gltf"] = tri(lambda d: d.update(
         images=[{"uri": data_uri(png_rgb(1, 1, [(1, 2, 3)]), "image/png")}], textures=[{"source": 0}],
-        materials=[{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 1}}}]), material=0)
+        materials=[{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 2}}}]), material=0)
     out["bad_png.gltf"] = tri(lambda d: d.update(
         images=[{"uri": data_uri(b"\x89PNG not really", "image/png")}], textures=[{"source": 0}],
         materials=[{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]), material=0)

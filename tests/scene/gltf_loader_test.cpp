@@ -191,6 +191,10 @@ TEST(GltfLoader, TexturedMaterialDecodesToRgba8) {
   ASSERT_EQ(s.primitives.size(), 2u);
   EXPECT_EQ(s.vertices[s.indices[1]].uv, glm::vec2(1, 0));
   EXPECT_EQ(s.vertices[s.indices[2]].uv, glm::vec2(0, 1));
+  // The second primitive has no TEXCOORD_0 for its texture: a warning.
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("mesh 0 primitive 1: material 1's baseColorTexture reads TEXCOORD_0"),
+            std::string::npos) << s.warnings[0];
   // The second primitive has no indices: sequential ones.
   const Primitive& p = s.primitives[1];
   EXPECT_EQ(p.index_count, 3u);

@@ -76,7 +76,7 @@ const Case kCases[] = {
     {"roughness_range.gltf", "material 0", "roughnessFactor 1.5"},
     {"anisotropy_range.gltf", "material 0", "anisotropyStrength"},
     {"base_color_range.gltf", "material 0", "baseColorFactor[3]"},
-    {"texcoord1.gltf", "mesh 0 primitive 0", "baseColorTexture reads TEXCOORD_1, which the primitive does not have"},
+    {"texcoord2.gltf", "material 0", "baseColorTexture uses TEXCOORD_2"},
     {"bad_png.gltf", "image 0", "not a PNG or JPEG"},
     {"corrupt_png.gltf", "tinygltf", "image[0]"},
     {"huge_png.gltf", "image 0", "100000x100000 pixels exceed the limit"},
