@@ -61,7 +61,8 @@ struct GbufferPush {
 struct ShadowPush {
   uint first_view;
   uint resolution;
-  uint pad0, pad1;
+  uint material;  // cut-out draws: the material whose alpha cuts holes
+  uint pad0;
 };
 
 struct ShadePush {
@@ -138,5 +139,6 @@ VSL_END
 // Shadow pass bindings.
 #define SHADOW_BIND_LIGHTS 0
 #define SHADOW_BIND_VIEWS 1
+#define SHADOW_BIND_MATERIALS 2
 
 #endif

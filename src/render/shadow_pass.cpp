@@ -1,10 +1,14 @@
 #include "render/shadow_pass.h"
 
+#include <cstddef>
+
 #include "gpu/check.h"
 #include "gpu/context.h"
 #include "gpu/pipeline.h"
 #include "gpu/render_pass.h"
 #include "shaders/shadow.vert.h"
+#include "shaders/shadow_alpha.frag.h"
+#include "shaders/shadow_alpha.vert.h"
 #include "shared/types.h"
 
 namespace vsl {
@@ -29,14 +33,17 @@ ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution,
   pass_ = make_render_pass(ctx, rd);
   framebuffer_ = make_framebuffer(ctx, pass_, {maps_.view()}, resolution, resolution, layers);
 
+  for (const Material& m : scene.scene().materials) cutouts_ = cutouts_ || m.alpha_mode != AlphaMode::Opaque;
   set_layout_ = make_set_layout(
       ctx, {{SHADOW_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-            {SHADOW_BIND_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}});
-  pool_ = make_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}}, 1);
+            {SHADOW_BIND_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+            {SHADOW_BIND_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+  pool_ = make_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}}, 1);
   set_ = allocate_set(ctx, pool_, set_layout_);
   DescriptorWriter(set_)
       .buffer(SHADOW_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights)
       .buffer(SHADOW_BIND_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, views)
+      .buffer(SHADOW_BIND_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, scene.materials())
       .flush(ctx);
   layout_ = make_pipeline_layout(ctx, {set_layout_}, sizeof(shader::ShadowPush),
                                  VK_SHADER_STAGE_VERTEX_BIT);
@@ -58,6 +65,22 @@ ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution,
   gd.depth_bias = false;
   gd.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
   pipeline_ = make_graphics_pipeline(ctx, gd);
+
+  if (cutouts_) {
+    alpha_layout_ = make_pipeline_layout(ctx, {set_layout_, scene.material_set_layout()}, sizeof(shader::ShadowPush),
+                                         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+    ShaderModule avert = make_shader(ctx, spv_shadow_alpha_vert, sizeof(spv_shadow_alpha_vert));
+    ShaderModule afrag = make_shader(ctx, spv_shadow_alpha_frag, sizeof(spv_shadow_alpha_frag));
+    GraphicsDesc ad = gd;
+    ad.vert = avert;
+    ad.frag = afrag;
+    ad.layout = alpha_layout_;
+    ad.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
+                     {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv))},
+                     {4, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv1))},
+                     {5, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(Vertex, color))}};
+    alpha_pipeline_ = make_graphics_pipeline(ctx, ad);
+  }
 }
 
 void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count) {
@@ -74,17 +97,35 @@ void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_c
   VkRect2D sc{{0, 0}, {resolution_, resolution_}};
   vkCmdSetViewport(cb, 0, 1, &vp);
   vkCmdSetScissor(cb, 0, 1, &sc);
-  const uint32_t index_count = uint32_t(scene_->scene().indices.size());
+  const Scene& scene = scene_->scene();
+  const uint32_t index_count = uint32_t(scene.indices.size());
   if (view_count > 0 && index_count > 0) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
     VkDeviceSize offset = 0;
     VkBuffer vb = scene_->vertices();
     vkCmdBindVertexBuffers(cb, 0, 1, &vb, &offset);
     vkCmdBindIndexBuffer(cb, scene_->indices(), 0, VK_INDEX_TYPE_UINT32);
     shader::ShadowPush push{first_view, resolution_, 0, 0};
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
     vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-    vkCmdDrawIndexed(cb, index_count, view_count, 0, 0, 0);
+    if (!cutouts_) {
+      vkCmdDrawIndexed(cb, index_count, view_count, 0, 0, 0);
+    } else {
+      for (const Primitive& p : scene.primitives)
+        if (scene.materials[std::size_t(p.material)].alpha_mode == AlphaMode::Opaque && p.index_count > 0)
+          vkCmdDrawIndexed(cb, p.index_count, view_count, p.first_index, 0, 0);
+      vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, alpha_pipeline_);
+      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, alpha_layout_, 0, 1, &set_, 0, nullptr);
+      for (const Primitive& p : scene.primitives) {
+        if (scene.materials[std::size_t(p.material)].alpha_mode == AlphaMode::Opaque || p.index_count == 0) continue;
+        VkDescriptorSet ms = scene_->material_set(p.material);
+        vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, alpha_layout_, 1, 1, &ms, 0, nullptr);
+        push.material = uint32_t(p.material);
+        vkCmdPushConstants(cb, alpha_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(push), &push);
+        vkCmdDrawIndexed(cb, p.index_count, view_count, p.first_index, 0, 0);
+      }
+    }
   }
   vkCmdEndRenderPass(cb);
 }

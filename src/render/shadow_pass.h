@@ -1,6 +1,8 @@
 // Shadow maps for a batch of lights: every view (cube face or orthographic
 // map) of the batch is one instance of a single indexed draw into a layered
-// D32 array image, so a batch costs one render pass (LIMITS.md).
+// D32 array image, so a batch costs one render pass (LIMITS.md). A scene
+// with cut-out materials draws primitive by primitive instead, the cut-outs
+// through a fragment shader that discards their holes.
 #pragma once
 
 #include "gpu/handle.h"
@@ -32,6 +34,9 @@ class ShadowPass {
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   PipelineLayout layout_;
   PipelineHandle pipeline_;
+  bool cutouts_ = false;
+  PipelineLayout alpha_layout_;
+  PipelineHandle alpha_pipeline_;
 };
 
 }  // namespace vsl
