@@ -26,6 +26,15 @@ Scene load_for_command(const Options& o) {
   Scene s = load_scene(o.scene);
   apply_camera_flags(o, s);
   for (const std::string& w : s.warnings) std::fprintf(stderr, "vsl: warning: %s\n", w.c_str());
+  if (!o.env.empty()) {
+    s.environment = Environment::from_file(o.env, o.env_rotate_degrees * 3.14159265f / 180.0f);
+  } else if (o.sky) {
+    s.environment = Environment::uniform(glm::vec3((*o.sky)[0], (*o.sky)[1], (*o.sky)[2]));
+  } else if (!s.has_light()) {
+    s.environment = Environment::uniform(glm::vec3(1.0f));
+    std::fprintf(stderr, "vsl: note: %s has no light: lit by a uniform white sky (radiance 1); "
+                         "choose with --sky R,G,B or --env FILE\n", o.scene.c_str());
+  }
   return s;
 }
 

@@ -82,6 +82,19 @@ std::string stem(const std::string& scene) {
   return p.stem().string().empty() ? "vsl" : p.stem().string();
 }
 
+std::array<float, 3> parse_rgb(const std::string& flag, const std::string& v) {
+  std::array<float, 3> out{};
+  std::size_t n = 0, start = 0;
+  while (start <= v.size()) {
+    const std::size_t comma = std::min(v.find(',', start), v.size());
+    if (n == 3) fail(flag, ": expected R,G,B (three numbers), got '", v, "'");
+    out[n++] = parse_float(flag, v.substr(start, comma - start), 0.0, 1e30);
+    start = comma + 1;
+  }
+  if (n != 3) fail(flag, ": expected R,G,B (three numbers), got '", v, "'");
+  return out;
+}
+
 std::array<float, 9> parse_look_at(const std::string& v) {
   std::array<float, 9> out{0, 0, 0, 0, 0, 0, 0, 1, 0};
   std::size_t n = 0, start = 0;
@@ -131,6 +144,10 @@ std::string usage(const std::string& command) {
         "  --exposure EV        PNG exposure in stops (default 0)\n"
         "  --look-at E,T[,U]    camera at E looking at T (x,y,z each), up U (default +Y)\n"
         "  --fov DEG            vertical field of view (default: the scene camera's)\n"
+        "  --env FILE           environment light: an equirectangular .exr or .hdr, +Y up\n"
+        "  --env-rotate DEG     turn the environment about +Y (counter-clockwise from above)\n"
+        "  --sky R,G,B          a uniform sky of that radiance (a scene with no light gets 1,1,1)\n"
+        "  --env-samples M      direct/many-light: directions sampled from the environment (default 64)\n"
         "  --stats FILE         write stage times and counts as JSON\n"
         "  --device NAME|INDEX  Vulkan device (see 'vsl devices'; default: the best GPU)\n"
         "  --validate           enable the Khronos validation layer; fail on any message\n"
@@ -278,6 +295,10 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--check") r.check = true;
     else if (a == "--look-at") o.look_at = parse_look_at(value());
     else if (a == "--fov") o.fov_degrees = parse_float(a, value(), 1e-3, 179.0);
+    else if (a == "--env") o.env = value();
+    else if (a == "--env-rotate") o.env_rotate_degrees = parse_float(a, value(), -1e6, 1e6);
+    else if (a == "--sky") o.sky = parse_rgb(a, value());
+    else if (a == "--env-samples") r.env_samples = int(parse_int(a, value(), 1, 1 << 16));
     else if (a == "--frames" && o.command == "view") o.frames = int(parse_int(a, value(), 1, 1 << 30));
     else if (a == "--screenshot" && o.command == "view") o.screenshot = value();
     else if (a == "--camera-path" && o.command == "view") o.camera_path = value();
@@ -295,6 +316,7 @@ Options parse_options(int argc, const char* const* argv) {
     }
     else fail("unexpected argument '", a, "'");
   }
+  if (!o.env.empty() && o.sky) fail("--env and --sky: choose one environment");
   r.lights = o.lights;
   r.radius_k = o.radius_k;
   r.radius_scale = o.radius_scale;

@@ -30,6 +30,11 @@ struct Options {
   // the scene's camera (render and view alike).
   std::optional<std::array<float, 9>> look_at;
   float fov_degrees = 0.0f;  // 0 = the scene camera's
+  // Light from far away (render, view, lights): --env FILE (.exr/.hdr,
+  // equirectangular) turned --env-rotate DEG about +Y, or --sky R,G,B.
+  std::string env;
+  float env_rotate_degrees = 0.0f;
+  std::optional<std::array<float, 3>> sky;
   // vsl view.
   int frames = 0;                 // --frames N: run N frames, then exit (0 = until closed)
   std::string screenshot;         // --screenshot FILE.exr|.png: written on exit (and by F12)

@@ -37,6 +37,10 @@ void write_exr(const std::string& path, const Image& img, const Metadata& meta =
 // Any half/float/uint R, G, B (and A) scanline or tiled file; missing A reads as 1.
 Image read_exr(const std::string& path, Metadata* meta = nullptr);
 
+// Radiance HDR (.hdr, RGBE) through stb_image: linear RGB, alpha 1. Throws
+// vsl::Error "<path>: ..." when the file cannot be read or decoded.
+Image read_hdr(const std::string& path);
+
 // 8-bit sRGB RGB of the image scaled by 2^exposure_ev (alpha is dropped).
 void write_png(const std::string& path, const Image& img, float exposure_ev = 0.0f);
 // 8-bit RGB pixels as they are (e.g. a window capture), top row first.

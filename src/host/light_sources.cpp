@@ -76,6 +76,11 @@ glm::dvec3 punctual_power(const PunctualLight& light, const Bounds& bounds) {
   return glm::dvec3(0.0);
 }
 
+glm::dvec3 environment_power(const Environment& env, const Bounds& bounds) {
+  const double r = bounds.radius();
+  return env.present() ? kPi * r * r * env.integral() : glm::dvec3(0.0);
+}
+
 SourceTable build_sources(const Scene& scene) {
   SourceTable table;
   table.triangles = emissive_triangles(scene);
@@ -96,6 +101,12 @@ SourceTable build_sources(const Scene& scene) {
     s.power = punctual_power(l, scene.bounds);
     table.sources.push_back(s);
   }
+  if (scene.environment.present()) {
+    LightSource s;
+    s.type = LightSource::Type::Environment;
+    s.power = environment_power(scene.environment, scene.bounds);
+    table.sources.push_back(s);
+  }
 
   double total = 0.0;
   for (const LightSource& s : table.sources) {
@@ -113,6 +124,26 @@ SourceTable build_sources(const Scene& scene) {
   }
   table.cdf.back() = 1.0;
   return table;
+}
+
+std::vector<EnvironmentBeam> environment_beams(const Environment& env, int count, std::uint64_t seed) {
+  std::vector<EnvironmentBeam> out;
+  if (!env.present() || count <= 0) return out;
+  Pcg32 rng(seed, 0x656e76);
+  const double ox = rng.uniform(), oy = rng.uniform();
+  for (int k = 0; k < count; ++k) {
+    // R2 (Roberts 2018): the plastic constant's powers.
+    double u = ox + 0.7548776662466927 * (k + 1), v = oy + 0.5698402909980532 * (k + 1);
+    u -= std::floor(u);
+    v -= std::floor(v);
+    float pdf = 0.0f;
+    EnvironmentBeam b;
+    b.w = env.sample(glm::vec2(float(u), float(v)), pdf);
+    if (!(pdf > 0.0f)) continue;
+    b.weight = env.radiance(b.w) / (pdf * float(count));
+    out.push_back(b);
+  }
+  return out;
 }
 
 Emission sample_emission(const Scene& scene, const SourceTable& table, Pcg32& rng) {
@@ -192,6 +223,24 @@ Emission sample_emission(const Scene& scene, const SourceTable& table, Pcg32& rn
       r.p = l.position;
       r.n = axis;
       r.spot_cos = glm::vec2(float(1.0 - s.omc_inner), float(1.0 - s.omc_outer));
+      break;
+    }
+    case LightSource::Type::Environment: {
+      float pdf = 0.0f;
+      const glm::vec3 w = scene.environment.sample(glm::vec2(u1, u2), pdf);  // toward the sky
+      const float R = scene.bounds.radius();
+      glm::vec3 t, b;
+      basis(-w, t, b);
+      const float rr = R * std::sqrt(u3);
+      const float phi = float(2.0 * kPi) * rng.uniform();
+      r.kind = LightKind::EnvironmentSample;
+      r.n = -w;
+      r.p = scene.bounds.center() + (1.01f * R) * w + rr * (std::cos(phi) * t + std::sin(phi) * b);
+      // src.power is pi R^2 times the integral; this direction carries L / pdf of it.
+      r.phi = pdf > 0.0f ? glm::vec3(kPi * double(R) * R / src.probability) * scene.environment.radiance(w) / pdf
+                         : glm::vec3(0.0f);
+      e.dir = -w;
+      e.origin = r.p;
       break;
     }
     case LightSource::Type::Directional: {

@@ -151,7 +151,10 @@ Batch trace_batch(const Tracer& tracer, std::uint64_t first, std::uint64_t count
                           std::uint32_t counted = n.back();
                           if (merge_directional)
                             for (std::size_t r = before; r < out.size(); ++r)
-                              counted -= out[r].kind == LightKind::Directional ? 1u : 0u;
+                              counted -= out[r].kind == LightKind::Directional ||
+                                                 out[r].kind == LightKind::EnvironmentSample
+                                             ? 1u
+                                             : 0u;
                           k.push_back(counted);
                         }
                       }
@@ -201,6 +204,7 @@ LightSet trace_lights(const RayScene& rays, const Scene& scene, const LightTrace
         const std::uint32_t n = b.counts[c][i];
         for (std::size_t r = at; r < at + n; ++r) {
           const VirtualLight& l = b.lights[c][r];
+          if (options.merge_directional && l.kind == LightKind::EnvironmentSample) continue;
           if (options.merge_directional && l.kind == LightKind::Directional) {
             // Summed in path order: the same bits for every thread count.
             auto it = std::find_if(set.lights.begin(), set.lights.begin() + std::ptrdiff_t(suns),

@@ -40,7 +40,9 @@ struct LightTraceOptions {
   // nothing toward the target. They differ only in their point on the
   // beam's disk, which no estimator uses, so one record with their summed
   // power is exact; a sun that mostly misses the scene then costs neither
-  // memory nor shadow maps for each path that left it.
+  // memory nor shadow maps for each path that left it. The environment's
+  // bounce-0 records (one direction each) are dropped, uncounted: the
+  // renderer represents its direct light by stratified samples of its own.
   bool merge_directional = false;
   std::uint64_t seed = 1;
   int max_depth = 31;  // bounces after leaving the source (light_tracer_depth(32))

@@ -10,7 +10,8 @@ shader::VslLight pack_light(const VirtualLight& vl, const Scene& scene) {
     case LightKind::AreaSample: kind = VL_AREA; break;
     case LightKind::Point: kind = VL_POINT; break;
     case LightKind::Spot: kind = VL_SPOT; break;
-    case LightKind::Directional: kind = VL_DIRECTIONAL; break;
+    case LightKind::Directional:
+    case LightKind::EnvironmentSample: kind = VL_DIRECTIONAL; break;
   }
   L.p_radius = glm::vec4(vl.p, vl.radius);
   L.n_kind = glm::vec4(vl.n, float(kind));
@@ -27,7 +28,7 @@ shader::VslLight pack_light(const VirtualLight& vl, const Scene& scene) {
     L.extra.y = vl.tangent.w < 0.0f ? -1.0f : 1.0f;
   } else if (vl.kind == LightKind::Spot) {
     L.base = glm::vec4(vl.spot_cos.x, vl.spot_cos.y, 0.0f, 0.0f);
-  } else if (vl.kind == LightKind::Directional) {
+  } else if (vl.kind == LightKind::Directional || vl.kind == LightKind::EnvironmentSample) {
     L.extra.w = scene.bounds.radius();  // the emitting disk (host/light_sources.cpp)
   }
   return L;

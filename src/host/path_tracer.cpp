@@ -27,6 +27,7 @@ struct Lights {
   SourceTable table;
   std::unordered_map<std::uint32_t, std::size_t> source_of_triangle;  // emissive triangle -> source
   float magnitude = 1.0f;
+  float environment_probability = 0.0f;  // of NEE picking the environment
 };
 
 float power_heuristic(float a, float b) {
@@ -133,6 +134,16 @@ glm::vec3 next_event(const Scene& s, const RayScene& rays, const Lights& L, cons
       finite_target = false;
       break;
     }
+    case LightSource::Type::Environment: {
+      float pdf = 0.0f;
+      wi = s.environment.sample(glm::vec2(rng.uniform(), rng.uniform()), pdf);
+      if (!(pdf > 0.0f)) return glm::vec3(0.0f);
+      pdf_light = p_src * pdf;
+      radiance = s.environment.radiance(wi) / pdf_light;
+      delta = false;
+      finite_target = false;
+      break;
+    }
   }
   const float cos_x = glm::dot(fr.n, wi);
   if (cos_x <= 0.0f || glm::dot(ng, wi) <= 0.0f) return glm::vec3(0.0f);
@@ -152,7 +163,16 @@ glm::vec3 trace_path(const Scene& s, const RayScene& rays, const Lights& L, glm:
   for (int depth = 0; depth <= max_depth; ++depth) {
     Hit hit;
     ++rays_cast;
-    if (!rays.intersect(o, d, 1e30f, hit)) break;
+    if (!rays.intersect(o, d, 1e30f, hit)) {
+      // Escaped: the environment's light, MIS-weighted against NEE after a
+      // bounce, counted like emission found by the path.
+      if (s.environment.present() && (!indirect_only || depth >= 2)) {
+        const float w = depth == 0 ? 1.0f
+                                   : power_heuristic(prev_pdf, L.environment_probability * s.environment.pdf(d));
+        radiance += beta * s.environment.radiance(d) * w;
+      }
+      break;
+    }
     const SurfacePoint sp = surface_at(s, hit, d);
     // Emission found by the path: whole at the camera, MIS-weighted against
     // NEE after a bounce. Indirect-only keeps what arrives at the first
@@ -203,9 +223,12 @@ PathTraceResult path_trace(const Scene& scene, const RayScene& rays, const PathT
   const auto t0 = Clock::now();
   Lights L;
   L.table = build_sources(scene);
-  for (std::size_t k = 0; k < L.table.sources.size(); ++k)
+  for (std::size_t k = 0; k < L.table.sources.size(); ++k) {
     if (L.table.sources[k].type == LightSource::Type::Triangle)
       L.source_of_triangle[L.table.triangles[std::size_t(L.table.sources[k].index)].triangle] = k;
+    if (L.table.sources[k].type == LightSource::Type::Environment)
+      L.environment_probability = float(L.table.sources[k].probability);
+  }
   L.magnitude = std::max({std::abs(scene.bounds.lo.x), std::abs(scene.bounds.lo.y), std::abs(scene.bounds.lo.z),
                           std::abs(scene.bounds.hi.x), std::abs(scene.bounds.hi.y), std::abs(scene.bounds.hi.z), 1e-6f});
   const Camera cam = active_camera(scene);

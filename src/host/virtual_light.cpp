@@ -9,6 +9,7 @@ const char* light_kind_name(LightKind kind) {
     case LightKind::Point: return "point";
     case LightKind::Spot: return "spot";
     case LightKind::Directional: return "directional";
+    case LightKind::EnvironmentSample: return "environment";
   }
   return "?";
 }

@@ -16,6 +16,7 @@ enum class LightKind : std::uint8_t {
   Point,        // bounce 0 at a point light: isotropic
   Spot,         // bounce 0 at a spot light: glTF cone falloff about n
   Directional,  // bounce 0 of a directional light: a parallel beam travelling along n
+  EnvironmentSample,  // bounce 0 from the environment: a parallel beam along n, as Directional
 };
 
 // Directional: the beam crosses a disk of radius R = scene.bounds.radius()

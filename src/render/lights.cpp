@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/random.h"
+#include "host/light_sources.h"
 #include "scene/surface_material.h"
 
 namespace vsl {
@@ -28,7 +29,7 @@ int views_of(const GpuLight& light) {
 
 int layers_of(const GpuLight& light) { return int(light.position.w) == LIGHT_DIRECTIONAL ? 1 : 6; }
 
-std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, std::uint64_t seed) {
+std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, int env_samples, std::uint64_t seed) {
   std::vector<GpuLight> out;
   for (const PunctualLight& pl : scene.lights) {
     GpuLight L{};
@@ -52,6 +53,16 @@ std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, 
         L.shadow.z = std::max(1.01f * scene.bounds.radius(), 1e-6f);
         break;
     }
+    out.push_back(L);
+  }
+
+  // The environment: --env-samples beams, each an orthographic shadow map.
+  for (const EnvironmentBeam& b : environment_beams(scene.environment, env_samples, seed)) {
+    GpuLight L{};
+    L.position = glm::vec4(scene.bounds.center(), float(LIGHT_DIRECTIONAL));
+    L.axis = glm::vec4(-b.w, 0.0f);
+    L.intensity = glm::vec4(b.weight, 0.0f);
+    L.shadow.z = std::max(1.01f * scene.bounds.radius(), 1e-6f);
     out.push_back(L);
   }
 

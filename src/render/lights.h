@@ -18,7 +18,9 @@ using shader::GpuShadowView;
 // `area_samples` points spread over the emitters in proportion to power
 // (stratified over the power CDF); each carries Le * A_t / (p_t * M) so that
 // the sum over samples estimates the area integral without bias.
-std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, std::uint64_t seed);
+// The environment (if any) as `env_samples` directional lights (host/light_sources.h,
+// environment_beams).
+std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, int env_samples, std::uint64_t seed);
 
 // Near plane of a cube map at `p` (shadow.y): SHADOW_NEAR_FRACTION of the
 // farthest scene point, which is shadow.z (kept for reference: the

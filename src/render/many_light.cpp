@@ -11,12 +11,14 @@
 #include "core/sampling.h"
 #include "gpu/kernel.h"
 #include "gpu/timer.h"
+#include "host/light_sources.h"
 #include "host/light_tracer.h"
 #include "host/mrcs.h"
 #include "host/pack_light.h"
 #include "host/radius.h"
 #include "host/ray_scene.h"
 #include "scene/camera.h"
+#include "render/background.h"
 #include "render/columns.h"
 #include "render/gbuffer_pass.h"
 #include "render/lights.h"
@@ -64,6 +66,20 @@ std::vector<shader::VslLight> make_virtual_lights(const Scene& scene, const Rend
   for (const VirtualLight& vl : set.lights) {
     if (s.indirect_only && vl.bounce == 0) continue;
     out.push_back(pack_light(vl, scene));  // bounce 0: radius 0, a VPL
+  }
+  // The environment's direct light: --env-samples stratified beams, each a
+  // directional record (the light tracer's own bounce-0 environment records,
+  // one per path, were dropped).
+  if (!s.indirect_only) {
+    const float R = scene.bounds.radius();
+    for (const EnvironmentBeam& b : environment_beams(scene.environment, s.env_samples, s.seed)) {
+      VirtualLight vl;
+      vl.kind = LightKind::EnvironmentSample;
+      vl.n = -b.w;
+      vl.p = scene.bounds.center() + (1.01f * R) * b.w;
+      vl.phi = b.weight * (3.14159265f * R * R);  // over the disk of radius R (pack_light)
+      out.push_back(pack_light(vl, scene));
+    }
   }
   return out;
 }
@@ -120,8 +136,9 @@ uint32_t max_layers_for(const Context& ctx, int resolution, std::size_t budget) 
 }  // namespace
 
 RenderResult render(Context& ctx, const Scene& scene, const RenderSettings& s) {
-  if (s.method == Method::Direct) return render_direct(ctx, scene, s);
-  return render_many(ctx, scene, s);
+  RenderResult r = s.method == Method::Direct ? render_direct(ctx, scene, s) : render_many(ctx, scene, s);
+  add_environment_background(r.image, scene, s);
+  return r;
 }
 
 RenderResult render_many(Context& ctx, const Scene& scene, const RenderSettings& s) {

@@ -27,7 +27,7 @@ RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSetting
 
   // Lights and their batches: as many views per batch as the memory budget
   // and the layer limit allow.
-  std::vector<GpuLight> lights = build_direct_lights(scene, s.area_samples, s.seed);
+  std::vector<GpuLight> lights = build_direct_lights(scene, s.area_samples, s.env_samples, s.seed);
   const std::size_t layer_bytes = std::size_t(s.shadow_resolution) * s.shadow_resolution * 4;
   uint32_t max_layers = uint32_t(std::min<std::size_t>(
       {std::size_t(limits.maxImageArrayLayers), std::size_t(limits.maxFramebufferLayers),

@@ -13,6 +13,13 @@ bool Scene::any_anisotropy() const {
   return false;
 }
 
+bool Scene::has_light() const {
+  if (!lights.empty() || environment.present()) return true;
+  for (const Material& m : materials)
+    if (m.emissive()) return true;
+  return false;
+}
+
 bool Scene::any_texture() const {
   for (const Material& m : materials)
     if (m.textured()) return true;

@@ -11,6 +11,8 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/environment.h"
+
 namespace vsl {
 
 struct Vertex {
@@ -134,12 +136,15 @@ struct Scene {
   std::vector<Texture> textures;
   std::vector<Camera> cameras;  // in node order; cameras[0] is used
   std::vector<PunctualLight> lights;
+  Environment environment;  // light from infinitely far away (--env, --sky); none by default
   Bounds bounds;
   // One line each, "<path>: <object>: <what is approximated>": what the file
   // asks for that vsl loads but does not model (the commands print them).
   std::vector<std::string> warnings;
 
   std::size_t triangle_count() const { return indices.size() / 3; }
+  // Whether anything emits: emissive materials, punctual lights, an environment.
+  bool has_light() const;
   bool any_anisotropy() const;
   bool any_texture() const;
 };

@@ -28,6 +28,7 @@
 #include "support/cpu_many_light.h"
 #include "support/agreement.h"
 #include "support/estimators.h"
+#include "render/background.h"
 #include "render/many_light.h"
 #include "support/gpu.h"
 
@@ -62,6 +63,11 @@ std::vector<Region> regions() {
 
 Scene shipped(const char* name) { return load_scene(name); }
 
+Scene with_sky(Scene s, glm::vec3 sky) {
+  s.environment = Environment::uniform(sky);
+  return s;
+}
+
 // The bounds are for this test's light counts and 128-texel shadow faces:
 // both biases shrink as lights are added and texels shrink (docs/consistency.md
 // has them at the defaults). Measured, region by region: the path tracer
@@ -87,6 +93,7 @@ std::vector<Case> cases() {
       {"sun_room", [] { return test::sun_room_scene(); }, 24, 128, 2500, 0.45, 0.35},
       {"backface", [] { return test::backface_scene(); }, 16, 16, 500, 0.02},
       {"point_near_ceiling", [] { return test::point_near_ceiling_scene(); }, 24, 64, 1500, 0.15},
+      {"cornell_under_sky", [] { return with_sky(shipped("cornell"), {0.5f, 0.6f, 0.7f}); }, 24, 64, 1500, 0.22},
   };
 }
 
@@ -141,7 +148,8 @@ TEST_P(Agreement, PathTracerVplAndVsl) {
   auto ctx = test::make_test_context();
   s.method = Method::Vsl;
   s.seed = s.cluster_seed = 1;
-  const Image gpu_vsl = render_lights(*ctx, scene, s, first_set).image;
+  Image gpu_vsl = render_lights(*ctx, scene, s, first_set).image;
+  add_environment_background(gpu_vsl, scene, s);  // as render() does
   std::printf("Agreement %s: seconds: path tracer %.1f, CPU VPL %.1f, CPU VSL %.1f, GPU VSL %.1f\n", c.name.c_str(),
               t_pt, t_vpl, t_vsl, lap());
 

@@ -42,7 +42,7 @@ Scene two_emitters() {
 TEST(DirectLights, AreaSamplesEstimateEmittedIntegral) {
   const Scene s = two_emitters();
   const int M = 4096;
-  const auto lights = build_direct_lights(s, M, 3);
+  const auto lights = build_direct_lights(s, M, 0, 3);
   ASSERT_EQ(lights.size(), std::size_t(M + 1));
   EXPECT_EQ(int(lights[0].position.w), LIGHT_POINT);
   glm::dvec3 sum(0.0);
@@ -58,7 +58,7 @@ TEST(DirectLights, AreaSamplesEstimateEmittedIntegral) {
 
 TEST(DirectLights, SamplesLieOnTheirEmitterAndFaceItsNormal) {
   const Scene s = two_emitters();
-  const auto lights = build_direct_lights(s, 64, 1);
+  const auto lights = build_direct_lights(s, 64, 0, 1);
   for (std::size_t i = 1; i < lights.size(); ++i) {
     const glm::vec3 p(lights[i].position);
     const bool on_first = std::abs(p.z) < 1e-4f && p.x >= -1e-5f && p.y >= -1e-5f && p.x + p.y <= 1.0001f;

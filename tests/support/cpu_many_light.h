@@ -35,7 +35,12 @@ inline Image cpu_many_light(const Scene& scene, const RayScene& rays, const std:
       glm::vec3 o, d;
       camera_ray(cam, width, height, x + 0.5f, y + 0.5f, o, d);
       Hit hit;
-      if (!rays.intersect(o, d, 1e30f, hit)) continue;
+      if (!rays.intersect(o, d, 1e30f, hit)) {  // the environment seen directly
+        const glm::vec3 e = indirect_only ? glm::vec3(0.0f) : scene.environment.radiance(d);
+        float* p = img.at(x, y);
+        p[0] = e.x, p[1] = e.y, p[2] = e.z, p[3] = 1.0f;
+        continue;
+      }
       const SurfacePoint sp = surface_at(scene, hit, d);
       if (sp.material < 0) continue;
       const Material& m = scene.materials[std::size_t(sp.material)];

@@ -1,0 +1,32 @@
+#include "render/background.h"
+
+#include <tbb/parallel_for.h>
+
+#include "core/sampling.h"
+#include "host/ray_scene.h"
+#include "scene/camera.h"
+
+namespace vsl {
+
+void add_environment_background(Image& img, const Scene& scene, const RenderSettings& s) {
+  if (!scene.environment.present() || s.indirect_only) return;
+  const RayScene rays(scene);
+  const Camera cam = active_camera(scene);
+  const int spp = std::max(1, s.spp);
+  tbb::parallel_for(0, img.height, [&](int y) {
+    for (int x = 0; x < img.width; ++x) {
+      glm::vec3 sum(0.0f);
+      for (int k = 0; k < spp; ++k) {
+        const glm::vec2 j = pixel_jitter(uint32_t(k), uint32_t(spp), s.seed);
+        glm::vec3 o, d;
+        camera_ray(cam, img.width, img.height, float(x) + j.x, float(y) + j.y, o, d);
+        Hit hit;
+        if (!rays.intersect(o, d, 1e30f, hit)) sum += scene.environment.radiance(d);
+      }
+      float* p = img.at(x, y);
+      for (int c = 0; c < 3; ++c) p[c] += sum[c] / float(spp);
+    }
+  });
+}
+
+}  // namespace vsl
