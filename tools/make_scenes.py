@@ -5,7 +5,7 @@
     python3 tools/make_scenes.py --demos DIR   the figures' demonstration scenes
 
 cornell and cornell-glossy are the published Cornell box (tools/scenes/cornell.py);
-tableau, hall, furnace and kitchen are procedural (tools/scenes/*.py). assets/README.md
+tableau, hall, furnace, kitchen and gallery are procedural (tools/scenes/*.py). assets/README.md
 says what each one tests.
 
 The output is deterministic (the committed assets are checked against it by
@@ -20,7 +20,7 @@ import sys
 sys.dont_write_bytecode = True  # the regeneration test runs this from the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from scenes import caustic, cornell, furnace, hall, kitchen, tableau  # noqa: E402
+from scenes import caustic, cornell, furnace, gallery, hall, kitchen, tableau  # noqa: E402
 
 SCENES = [
     ("cornell.gltf", cornell.cornell),
@@ -29,6 +29,7 @@ SCENES = [
     ("hall.gltf", hall.scene),
     ("furnace.gltf", furnace.scene),
     ("kitchen.gltf", kitchen.scene),
+    ("gallery.gltf", gallery.scene),
 ]
 # Demonstrations for the docs' figures, not built-ins: --demos DIR writes them.
 DEMOS = [("caustic.gltf", caustic.scene)]

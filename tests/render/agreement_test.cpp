@@ -94,6 +94,7 @@ std::vector<Case> cases() {
       {"backface", [] { return test::backface_scene(); }, 16, 16, 500, 0.02},
       {"point_near_ceiling", [] { return test::point_near_ceiling_scene(); }, 24, 64, 1500, 0.15},
       {"cornell_under_sky", [] { return with_sky(shipped("cornell"), {0.5f, 0.6f, 0.7f}); }, 24, 64, 1500, 0.22},
+      {"gallery", [] { return shipped("gallery"); }, 24, 64, 1500, 0.2},
   };
 }
 

@@ -9,6 +9,7 @@ import json
 import math
 import struct
 import sys
+import zlib
 
 ANISOTROPY = "KHR_materials_anisotropy"
 EMISSIVE_STRENGTH = "KHR_materials_emissive_strength"
@@ -96,6 +97,28 @@ def rotate(q, v):
     return add(add(v, scale(t, w)), cross(qv, t))
 
 
+def png_rgb(width, height, pixel):
+    """A deterministic RGB8 PNG: pixel(x, y) -> (r, g, b) in 0..255, rows
+    filtered with 0 and stored in uncompressed deflate blocks (so the bytes do
+    not depend on the zlib that writes them)."""
+    raw = bytearray()
+    for y in range(height):
+        raw.append(0)
+        for x in range(width):
+            raw += bytes(max(0, min(255, int(round(c)))) for c in pixel(x, y))
+    stored = bytearray(b"\x78\x01")
+    for start in range(0, len(raw), 65535):
+        block = raw[start:start + 65535]
+        final = 1 if start + 65535 >= len(raw) else 0
+        stored += struct.pack("<BHH", final, len(block), 0xFFFF ^ len(block)) + block
+    stored += struct.pack(">I", zlib.adler32(bytes(raw)))
+
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)) +
+            chunk(b"IDAT", bytes(stored)) + chunk(b"IEND", b""))
+
+
 def material(name, base, metallic, roughness, extensions=None, emissive=None, double_sided=False):
     m = {"name": name,
          "pbrMetallicRoughness": {"baseColorFactor": [rnd(c) for c in base] + [1.0],
@@ -151,9 +174,11 @@ def spot(name, position, target, intensity, outer, inner, color=(1.0, 1.0, 1.0))
                       "spot": {"innerConeAngle": rnd(inner), "outerConeAngle": rnd(outer)}}}
 
 
-def document(scene_name, meshes, materials, cameras, lights=(), extras=None):
+def document(scene_name, meshes, materials, cameras, lights=(), extras=None, images=()):
     """meshes: objects with name, material (a material name), positions,
-    normals, uvs (TEXCOORD_0 when has_uv), indices and optionally tangents."""
+    normals, uvs (TEXCOORD_0 when has_uv), indices and optionally tangents.
+    images: (name, PNG bytes) pairs, texture i sampling image i with
+    repeating wrap; materials refer to them by index."""
     names = [m["name"] for m in materials]
     buf = Buffer()
     nodes = []
@@ -195,8 +220,13 @@ def document(scene_name, meshes, materials, cameras, lights=(), extras=None):
                          "perspective": {"yfov": cam["yfov"], "aspectRatio": 1.0, "znear": cam["znear"]}}
                         for i, cam in enumerate(cameras)],
             "meshes": gl_meshes,
-            "materials": materials,
-            "accessors": buf.accessors,
+            "materials": materials}
+    if images:
+        doc |= {"images": [{"name": n, "mimeType": "image/png",
+                            "uri": "data:image/png;base64," + base64.b64encode(png).decode()} for n, png in images],
+                "samplers": [{"wrapS": 10497, "wrapT": 10497}],
+                "textures": [{"sampler": 0, "source": i} for i in range(len(images))]}
+    doc |= {"accessors": buf.accessors,
             "bufferViews": buf.views,
             "buffers": [{"byteLength": len(buf.data),
                          "uri": "data:application/octet-stream;base64," + base64.b64encode(buf.data).decode()}]}
