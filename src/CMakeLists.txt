@@ -13,8 +13,17 @@ target_include_directories(vsl_core PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(vsl_core PUBLIC OpenEXR::OpenEXR Threads::Threads)
 target_compile_definitions(vsl_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 
+# Draco in a shared library of its own that exports only vsl's calls: Debian's
+# libdraco carries a second tinygltf, which must not override libtinygltf.
+add_library(vsl_draco SHARED draco/draco_decode.cpp draco/draco_encode.cpp)
+target_include_directories(vsl_draco PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vsl_draco PRIVATE draco::draco_static)
+target_link_options(vsl_draco PRIVATE -Wl,--exclude-libs,ALL)
+set_target_properties(vsl_draco PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
 vsl_layer(scene)
-target_link_libraries(vsl_scene PUBLIC vsl_core PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+target_link_libraries(vsl_scene PUBLIC vsl_core PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
+  vsl_draco meshoptimizer::meshoptimizer)
 target_compile_definitions(vsl_scene PUBLIC VSL_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
 
 vsl_layer(host)

@@ -3,7 +3,9 @@ include(GoogleTest)
 
 file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vsl_tests ${test_srcs})
-target_link_libraries(vsl_tests PRIVATE vsl_app GTest::gtest GTest::gtest_main)
+# The compressed-geometry tests encode with the libraries the loader decodes with.
+target_link_libraries(vsl_tests PRIVATE vsl_app GTest::gtest GTest::gtest_main vsl_draco
+  meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
 target_include_directories(vsl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(vsl_tests PRIVATE
   VSL_BINARY="$<TARGET_FILE:vsl>"

@@ -8,6 +8,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools spirv-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libopenexr-dev
+  libdraco-dev libmeshoptimizer-dev
   libembree-dev libnanoflann-dev libtbb-dev
   libglfw3-dev libimgui-dev xvfb xauth
   libgtest-dev libbenchmark-dev clang libclang-rt-14-dev

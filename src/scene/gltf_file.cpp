@@ -241,20 +241,29 @@ void read_model(const Ctx& ctx, tinygltf::Model* model, JsonFacts* facts) {
 
   const std::string base_dir = std::filesystem::path(ctx.path).parent_path().string();
   std::vector<unsigned char> repacked;
+  std::string rewritten;  // the JSON tinygltf is given instead, if any
   const unsigned char* bytes = data.data();
   std::size_t size = data.size();
   if (glb) {
-    const Glb g = parse_glb(ctx, data);
+    Glb g = parse_glb(ctx, data);
     check_json(ctx, reinterpret_cast<const char*>(g.json), g.json_size, true, g.bin_size,
-               base_dir, facts);
-    if (g.json_has_nul || (g.has_bin && (g.bin_size < 4 || g.bin_size % 4 != 0))) {
+               base_dir, facts, &rewritten);
+    if (!rewritten.empty()) {
+      g.json = reinterpret_cast<const unsigned char*>(rewritten.data());
+      g.json_size = rewritten.size();
+    }
+    if (!rewritten.empty() || g.json_has_nul || (g.has_bin && (g.bin_size < 4 || g.bin_size % 4 != 0))) {
       repacked = canonical_glb(g);
       bytes = repacked.data();
       size = repacked.size();
     }
   } else {
     check_json(ctx, reinterpret_cast<const char*>(data.data()), data.size(), false, 0, base_dir,
-               facts);
+               facts, &rewritten);
+    if (!rewritten.empty()) {
+      bytes = reinterpret_cast<const unsigned char*>(rewritten.data());
+      size = rewritten.size();
+    }
   }
 
   tinygltf::TinyGLTF loader;
@@ -276,6 +285,9 @@ void read_model(const Ctx& ctx, tinygltf::Model* model, JsonFacts* facts) {
   if (model->buffers.size() != facts->buffer_lengths.size())
     ctx.fail("buffers", "tinygltf loaded ", model->buffers.size(), " buffers, the JSON declares ",
              facts->buffer_lengths.size());
+  for (std::size_t i = 0; i < model->buffers.size(); ++i)
+    if (facts->placeholder[i])  // decompression fills it
+      model->buffers[i].data.assign(std::size_t(facts->buffer_lengths[i]), 0);
   for (std::size_t i = 0; i < model->buffers.size(); ++i)
     if (model->buffers[i].data.size() < facts->buffer_lengths[i])
       ctx.fail(name("buffer", i), "holds ", model->buffers[i].data.size(),

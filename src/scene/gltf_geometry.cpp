@@ -1,5 +1,6 @@
 // Primitive geometry: reading validated accessors, flattening to world space,
 // flat normals where the file has none, and tangents.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -35,6 +36,16 @@ float component(const View& v, std::size_t i, int j) {
       std::uint16_t u;
       std::memcpy(&u, p + 2 * j, 2);
       return v.normalized ? float(u) / 65535.0f : float(u);
+    }
+    // Signed ones come with KHR_mesh_quantization; glTF's decoding is max(c / 127, -1).
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      const float c = float(static_cast<signed char>(p[j]));
+      return v.normalized ? std::max(c / 127.0f, -1.0f) : c;
+    }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      std::int16_t s;
+      std::memcpy(&s, p + 2 * j, 2);
+      return v.normalized ? std::max(float(s) / 32767.0f, -1.0f) : float(s);
     }
     default: {
       float f;

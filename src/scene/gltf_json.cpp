@@ -7,14 +7,10 @@
 #include <filesystem>
 #include <limits>
 
-#include <nlohmann/json.hpp>
-
-#include "scene/gltf_internal.h"
+#include "scene/gltf_json_util.h"
 
 namespace vsl::gltf {
 namespace {
-
-using json = nlohmann::json;
 
 constexpr std::size_t kMaxDepth = 64;  // tinygltf's extras parser recurses
 
@@ -165,17 +161,6 @@ void check_integers(const Ctx& ctx, const json& j, Path* path) {
   }
 }
 
-const json* member(const json& o, const char* key) {
-  if (!o.is_object()) return nullptr;
-  const auto it = o.find(key);
-  return it == o.end() ? nullptr : &*it;
-}
-
-std::uint64_t unsigned_or(const json& o, const char* key, std::uint64_t fallback) {
-  const json* v = member(o, key);
-  return v && v->is_number_unsigned() ? v->get<std::uint64_t>() : fallback;
-}
-
 // tinygltf percent-decodes URIs before opening them.
 std::string url_decode(const std::string& s) {
   auto hex = [](char c) -> int {
@@ -224,6 +209,7 @@ void check_buffers(const Ctx& ctx, const json& root, bool glb, std::uint64_t glb
   const json* buffers = member(root, "buffers");
   if (!buffers) return;
   if (!buffers->is_array()) ctx.fail("buffers", "is not an array");
+  std::uint64_t placeholder_bytes = 0;
   for (std::size_t i = 0; i < buffers->size(); ++i) {
     const json& b = (*buffers)[i];
     const std::string obj = name("buffer", i);
@@ -237,7 +223,14 @@ void check_buffers(const Ctx& ctx, const json& root, bool glb, std::uint64_t glb
     const json* uri_value = member(b, "uri");
     if (uri_value && !uri_value->is_string()) ctx.fail(obj, "uri is not a string");
     const std::string uri = uri_value ? uri_value->get<std::string>() : std::string();
-    if (uri.empty()) {
+    facts->placeholder.push_back(0);
+    if (uri.empty() && !(glb && i == 0) && declares(root, "EXT_meshopt_compression")) {
+      // Bytes that only decompression provides; check_compression makes sure.
+      facts->placeholder.back() = 1;
+      placeholder_bytes += length;
+      if (placeholder_bytes > kMaxDecodedBytes)
+        ctx.fail(obj, "fallback buffers of more than ", kMaxDecodedBytes, " bytes in all");
+    } else if (uri.empty()) {
       if (!glb) ctx.fail(obj, "has no uri (only a GLB's buffer 0 may omit it)");
       if (i != 0) ctx.fail(obj, "has no uri (only buffer 0 may use the GLB BIN chunk)");
       if (length > glb_bin_size)
@@ -278,6 +271,9 @@ void check_images(const Ctx& ctx, const json& root, const JsonFacts& facts) {
         buffer->get<std::uint64_t>() >= facts.buffer_lengths.size())
       ctx.fail(name("bufferView", v), "buffer is missing or out of range");
     const std::uint64_t b = buffer->get<std::uint64_t>();
+    if (facts.placeholder[b])  // tinygltf decodes images before anything is decompressed
+      ctx.fail(obj, "bufferView ", v, " lies in buffer ", b,
+               ", a fallback buffer without bytes of its own (compressed images are not supported)");
     const std::uint64_t offset = unsigned_or(view, "byteOffset", 0);
     const std::uint64_t length = unsigned_or(view, "byteLength", 0);
     std::uint64_t end = 0;
@@ -324,7 +320,8 @@ void check_extensions(const Ctx& ctx, const json& root) {
 }  // namespace
 
 void check_json(const Ctx& ctx, const char* text, std::size_t size, bool glb,
-                std::uint64_t glb_bin_size, const std::string& base_dir, JsonFacts* facts) {
+                std::uint64_t glb_bin_size, const std::string& base_dir, JsonFacts* facts,
+                std::string* for_tinygltf) {
   const json root = parse(ctx, text, size);
   if (!root.is_object()) ctx.fail("JSON", "the root is not an object");
   const json* asset = member(root, "asset");
@@ -338,6 +335,23 @@ void check_json(const Ctx& ctx, const char* text, std::size_t size, bool glb,
   check_buffers(ctx, root, glb, glb_bin_size, base_dir, facts);
   check_images(ctx, root, *facts);
   check_primitives(ctx, root);
+  check_compression(ctx, root, facts);
+  facts->quantized = declares(root, "KHR_mesh_quantization");
+
+  for_tinygltf->clear();
+  bool rewrite = false;
+  for (char p : facts->placeholder) rewrite = rewrite || p;
+  for (const DracoPrimitive& d : facts->draco) rewrite = rewrite || d.indices >= 0;
+  if (rewrite) {
+    json copy = root;
+    for (std::size_t i = 0; i < facts->placeholder.size(); ++i)
+      if (facts->placeholder[i]) {
+        copy["buffers"][i]["uri"] = "data:application/octet-stream;base64,AA==";
+        copy["buffers"][i]["byteLength"] = 1;
+      }
+    for (const DracoPrimitive& d : facts->draco) copy["meshes"][d.mesh]["primitives"][d.prim].erase("indices");
+    *for_tinygltf = copy.dump();
+  }
 }
 
 }  // namespace vsl::gltf

@@ -106,6 +106,8 @@ Scene load_gltf(const std::string& path) {
   tinygltf::Model model;
   JsonFacts facts;
   read_model(ctx, &model, &facts);
+  decode_meshopt(ctx, facts, &model);
+  decode_draco(ctx, &facts, &model);
   validate_model(ctx, model, facts);
 
   Scene scene;

@@ -123,37 +123,65 @@ void check_readable(const Ctx& ctx, const tinygltf::Model& m, int index, const s
   if (a.bufferView < 0) ctx.fail(name("accessor", index), "has no bufferView (", use, ")");
 }
 
+// Component types a vertex attribute may have: glTF 2.0's, widened by
+// KHR_mesh_quantization when the file declares it.
+struct Allowed {
+  bool float_ = true, unorm8 = false, unorm16 = false, snorm8 = false, snorm16 = false;
+  bool int8 = false, uint8 = false, int16 = false, uint16 = false;  // not normalized
+  bool accepts(const tinygltf::Accessor& a) const {
+    switch (a.componentType) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: return float_;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return a.normalized ? unorm8 : uint8;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return a.normalized ? unorm16 : uint16;
+      case TINYGLTF_COMPONENT_TYPE_BYTE: return a.normalized ? snorm8 : int8;
+      case TINYGLTF_COMPONENT_TYPE_SHORT: return a.normalized ? snorm16 : int16;
+      default: return false;
+    }
+  }
+};
+
 void check_attribute(const Ctx& ctx, const tinygltf::Model& m, int index, const std::string& attr,
-                     const std::string& prim) {
+                     const std::string& prim, bool quantized) {
   const tinygltf::Accessor& a = m.accessors[std::size_t(index)];
-  const bool f = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-  const bool unorm = a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                      a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
-  bool ok = true;
+  Allowed core, ext;  // ext: with KHR_mesh_quantization
+  bool vec_ok = false;
   const char* want = "";
-  if (attr == "POSITION" || attr == "NORMAL") {
-    ok = f && a.type == TINYGLTF_TYPE_VEC3;
+  const char* want_ext = "";
+  if (attr == "POSITION") {
+    vec_ok = a.type == TINYGLTF_TYPE_VEC3;
+    ext = {true, true, true, true, true, true, true, true, true};
     want = "float VEC3";
-  } else if (attr == "TANGENT") {
-    ok = f && a.type == TINYGLTF_TYPE_VEC4;
-    want = "float VEC4";
+    want_ext = "VEC3 of float or (normalized) byte/short";
+  } else if (attr == "NORMAL" || attr == "TANGENT") {
+    vec_ok = a.type == (attr == "NORMAL" ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4);
+    ext.snorm8 = ext.snorm16 = true;
+    want = attr == "NORMAL" ? "float VEC3" : "float VEC4";
+    want_ext = attr == "NORMAL" ? "VEC3 of float or normalized byte/short" : "VEC4 of float or normalized byte/short";
   } else if (attr == "TEXCOORD_0" || attr == "TEXCOORD_1") {
-    ok = (f || unorm) && a.type == TINYGLTF_TYPE_VEC2;
+    vec_ok = a.type == TINYGLTF_TYPE_VEC2;
+    core.unorm8 = core.unorm16 = true;
+    ext = {true, true, true, true, true, true, true, true, true};
     want = "VEC2 of float or normalized unsigned byte/short";
+    want_ext = "VEC2 of float or (normalized) byte/short";
   } else if (attr == "COLOR_0") {
-    ok = (f || unorm) && (a.type == TINYGLTF_TYPE_VEC3 || a.type == TINYGLTF_TYPE_VEC4);
-    want = "VEC3 or VEC4 of float or normalized unsigned byte/short";
+    vec_ok = a.type == TINYGLTF_TYPE_VEC3 || a.type == TINYGLTF_TYPE_VEC4;
+    core.unorm8 = core.unorm16 = true;
+    ext = core;
+    want = want_ext = "VEC3 or VEC4 of float or normalized unsigned byte/short";
   } else {
     return;  // not read
   }
-  if (!ok)
-    ctx.fail(name("accessor", index), attr, " of ", prim, " must be ", want, " (got ",
-             a.normalized ? "normalized " : "", component_name(a.componentType), " ",
-             type_name(a.type), ")");
+  const Allowed& allowed = quantized ? ext : core;
+  if (!vec_ok || !allowed.accepts(a)) {
+    const bool ext_would = vec_ok && ext.accepts(a);
+    ctx.fail(name("accessor", index), attr, " of ", prim, " must be ", quantized ? want_ext : want, " (got ",
+             a.normalized ? "normalized " : "", component_name(a.componentType), " ", type_name(a.type), ")",
+             ext_would && !quantized ? "; KHR_mesh_quantization allows it, but the file does not declare it" : "");
+  }
   check_readable(ctx, m, index, attr + " of " + prim);
 }
 
-void check_meshes(const Ctx& ctx, const tinygltf::Model& m) {
+void check_meshes(const Ctx& ctx, const tinygltf::Model& m, bool quantized) {
   static const char* kModes[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP",
                                  "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
   for (std::size_t mi = 0; mi < m.meshes.size(); ++mi) {
@@ -178,7 +206,7 @@ void check_meshes(const Ctx& ctx, const tinygltf::Model& m) {
         } else if (n != count) {
           ctx.fail(prim, "attribute ", attr, " has ", n, " elements, ", *first, " has ", count);
         }
-        check_attribute(ctx, m, index, attr, prim);
+        check_attribute(ctx, m, index, attr, prim, quantized);
       }
       for (const auto& target : p.targets)
         for (const auto& [attr, index] : target)
@@ -350,7 +378,7 @@ void validate_model(const Ctx& ctx, const tinygltf::Model& model, const JsonFact
   check_buffer_views(ctx, model, facts);
   check_accessors(ctx, model);
   check_textures(ctx, model);
-  check_meshes(ctx, model);
+  check_meshes(ctx, model, facts.quantized);
   std::vector<int> parent;
   check_nodes(ctx, model, &parent);
   check_scenes(ctx, model, parent);

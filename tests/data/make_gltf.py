@@ -328,7 +328,7 @@ def malformed():
     out["data_uri_size_mismatch.gltf"] = tri(lambda d: d["buffers"][0].update(byteLength=d["buffers"][0]["byteLength"] + 8))
     out["no_uri_buffer.gltf"] = tri(lambda d: d["buffers"][0].pop("uri"))
     out["zero_length_buffer.gltf"] = tri(lambda d: d["buffers"][0].update(byteLength=0))
-    out["unsupported_extension.gltf"] = tri(lambda d: d.update(extensionsRequired=["KHR_draco_mesh_compression"]))
+    out["unsupported_extension.gltf"] = tri(lambda d: d.update(extensionsRequired=["KHR_texture_basisu"]))
     out["wrong_component_type.gltf"] = tri(lambda d: d["accessors"][0].update(componentType=5123))
     out["wrong_accessor_type.gltf"] = tri(lambda d: d["accessors"][0].update(type="VEC2"))
     out["invalid_component_type.gltf"] = tri(lambda d: d["accessors"][0].update(componentType=5128))

@@ -62,7 +62,7 @@ const Case kCases[] = {
     {"data_uri_size_mismatch.gltf", "buffer 0", "data URI holds 78 bytes"},
     {"no_uri_buffer.gltf", "buffer 0", "no uri"},
     {"zero_length_buffer.gltf", "buffer 0", "at least 1"},
-    {"unsupported_extension.gltf", "extensionsRequired", "KHR_draco_mesh_compression"},
+    {"unsupported_extension.gltf", "extensionsRequired", "KHR_texture_basisu"},
     {"wrong_component_type.gltf", "accessor 0", "POSITION of mesh 0 primitive 0 must be float VEC3"},
     {"wrong_accessor_type.gltf", "accessor 0", "float VEC2"},
     {"invalid_component_type.gltf", "accessor 0", "componentType 5128"},
