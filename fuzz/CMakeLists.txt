@@ -6,3 +6,9 @@ target_link_libraries(vsl-fuzz-loader PRIVATE vsl_scene)
 target_compile_options(vsl-fuzz-loader PRIVATE -fsanitize=fuzzer)
 target_link_options(vsl-fuzz-loader PRIVATE -fsanitize=fuzzer)
 set_target_properties(vsl-fuzz-loader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Seeds only encoders can make (Draco, meshopt), written by tools/fuzz.sh.
+add_executable(vsl-fuzz-seeds compressed_seeds.cpp)
+target_include_directories(vsl-fuzz-seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(vsl-fuzz-seeds PRIVATE vsl_core vsl_draco meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
+set_target_properties(vsl-fuzz-seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

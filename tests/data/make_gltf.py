@@ -29,6 +29,10 @@ def u8(*v):
     return struct.pack("<%dB" % len(v), *v)
 
 
+def i16(*v):
+    return struct.pack("<%dh" % len(v), *v)
+
+
 def data_uri(blob, mime="application/octet-stream"):
     return "data:%s;base64,%s" % (mime, base64.b64encode(blob).decode())
 
@@ -383,6 +387,41 @@ def malformed():
     out["bad_light_intensity.gltf"] = tri(with_light({"type": "point", "intensity": -1}))
     out["bad_light_type.gltf"] = tri(with_light({"type": "area"}))
     out["bad_spot_cone.gltf"] = tri(with_light({"type": "spot", "spot": {"innerConeAngle": 0.8, "outerConeAngle": 0.4}}))
+
+    # Compressed geometry: the triangle's bytes are not Draco or meshopt
+    # streams, so decoding them must fail cleanly.
+    def draco(ext):
+        return lambda d: (d["meshes"][0]["primitives"][0].update(extensions={"KHR_draco_mesh_compression": ext}),
+                          d.update(extensionsUsed=["KHR_draco_mesh_compression"]))
+    out["draco_corrupt.gltf"] = tri(draco({"bufferView": 0, "attributes": {"POSITION": 0}}))
+    out["draco_bad_view.gltf"] = tri(draco({"bufferView": 9, "attributes": {"POSITION": 0}}))
+    out["draco_unknown_attribute.gltf"] = tri(draco({"bufferView": 0, "attributes": {"TEXCOORD_0": 0}}))
+
+    def meshopt(**ext):
+        full = {"buffer": 0, "byteOffset": 0, "byteLength": 8, "byteStride": 12, "count": 3, "mode": "ATTRIBUTES"}
+        full.update(ext)
+        return lambda d: (d["bufferViews"][0].update(extensions={"EXT_meshopt_compression": full}),
+                          d.update(extensionsUsed=["EXT_meshopt_compression"]))
+    out["meshopt_corrupt.gltf"] = tri(meshopt())
+    out["meshopt_bad_stride.gltf"] = tri(meshopt(byteStride=6, count=6))
+    out["meshopt_length_mismatch.gltf"] = tri(meshopt(count=4))
+    out["meshopt_bad_mode.gltf"] = tri(meshopt(mode="STRIPS"))
+    out["meshopt_placeholder_read.gltf"] = tri(lambda d: (
+        d["buffers"].append({"byteLength": 36}), d["bufferViews"][0].update(buffer=1),
+        d.update(extensionsUsed=["EXT_meshopt_compression"])))
+
+    def short_positions(d, declare, normal=None):
+        blob = base64.b64decode(d["buffers"][0]["uri"].split(",")[1])
+        extra = i16(0, 0, 0, 1, 0, 0, 0, 1, 0) + b"\0\0"
+        d["bufferViews"].append({"buffer": 0, "byteOffset": len(blob), "byteLength": 18})
+        d["buffers"][0].update(uri=data_uri(blob + extra), byteLength=len(blob) + len(extra))
+        d["accessors"].append({"bufferView": 3, "componentType": 5122, "count": 3, "type": "VEC3"})
+        d["meshes"][0]["primitives"][0]["attributes"][normal or "POSITION"] = 3
+        if declare:
+            d.update(extensionsUsed=["KHR_mesh_quantization"], extensionsRequired=["KHR_mesh_quantization"])
+    out["quantized_undeclared.gltf"] = tri(lambda d: short_positions(d, False))
+    out["quantized_unnormalized_normal.gltf"] = tri(lambda d: short_positions(d, True, "NORMAL"))
+
     deep = {"a": 1}
     for _ in range(80):
         deep = {"a": deep}

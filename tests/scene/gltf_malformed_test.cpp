@@ -89,6 +89,16 @@ const Case kCases[] = {
     {"bad_light_type.gltf", "light 0", "area"},
     {"bad_spot_cone.gltf", "light 0", "cone"},
     {"deep_extras.gltf", "node 0", "nested deeper"},
+    {"draco_corrupt.gltf", "mesh 0 primitive 0", "KHR_draco_mesh_compression: bufferView 0: Draco:"},
+    {"draco_bad_view.gltf", "mesh 0 primitive 0", "bufferView 9 out of range"},
+    {"draco_unknown_attribute.gltf", "mesh 0 primitive 0", "TEXCOORD_0 is not an attribute of the primitive"},
+    {"meshopt_corrupt.gltf", "bufferView 0", "EXT_meshopt_compression: the compressed data is corrupt"},
+    {"meshopt_bad_stride.gltf", "bufferView 0", "byteStride divisible by 4"},
+    {"meshopt_length_mismatch.gltf", "bufferView 0", "is not the bufferView's byteLength"},
+    {"meshopt_bad_mode.gltf", "bufferView 0", "mode must be ATTRIBUTES, TRIANGLES or INDICES"},
+    {"meshopt_placeholder_read.gltf", "bufferView 0", "reads buffer 1, which has no uri"},
+    {"quantized_undeclared.gltf", "accessor 3", "KHR_mesh_quantization allows it, but the file does not declare it"},
+    {"quantized_unnormalized_normal.gltf", "accessor 3", "NORMAL of mesh 0 primitive 0 must be VEC3 of float or normalized"},
 };
 
 class Malformed : public testing::TestWithParam<Case> {};

@@ -327,15 +327,17 @@ inline nlohmann::json look_at_node(glm::vec3 eye, glm::vec3 target) {
   return {{"translation", {eye.x, eye.y, eye.z}}, {"rotation", {q.x, q.y, q.z, q.w}}};
 }
 
-// Writes the scene in an encoding (and the floor's texture beside it);
-// returns the GLB's path.
-inline std::string write_compressed_scene(const std::filesystem::path& dir, Encoding e) {
+// Writes the scene in an encoding (and the floor's texture beside it,
+// unless textured is false); returns the GLB's path.
+inline std::string write_compressed_scene(const std::filesystem::path& dir, Encoding e, bool textured = true) {
   std::filesystem::create_directories(dir);
-  std::vector<std::uint8_t> checker;
-  for (int y = 0; y < 8; ++y)
-    for (int x = 0; x < 8; ++x)
-      for (int c = 0; c < 3; ++c) checker.push_back(((x + y) & 1) ? std::uint8_t(200 - 40 * c) : std::uint8_t(60 + 30 * c));
-  write_png_rgb8((dir / "checker.png").string(), 8, 8, checker);
+  if (textured) {
+    std::vector<std::uint8_t> checker;
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x)
+        for (int c = 0; c < 3; ++c) checker.push_back(((x + y) & 1) ? std::uint8_t(200 - 40 * c) : std::uint8_t(60 + 30 * c));
+    write_png_rgb8((dir / "checker.png").string(), 8, 8, checker);
+  }
 
   GlbWriter w;
   const TestMesh sphere = test_sphere(), floor = test_floor();
@@ -362,13 +364,15 @@ inline std::string write_compressed_scene(const std::filesystem::path& dir, Enco
     w.doc["buffers"].push_back(fb);
   }
   w.doc["meshes"] = {{{"primitives", {prims[0]}}}, {{"primitives", {prims[1]}}}};
-  w.doc["images"] = {{{"uri", "checker.png"}}};
-  w.doc["samplers"] = {{{"magFilter", 9728}, {"minFilter", 9728}}};
-  w.doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
   w.doc["materials"] = {
       {{"name", "sphere"}, {"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.45}}}},
-      {{"name", "floor"},
-       {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.8}}}}};
+      {{"name", "floor"}, {"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.8}}}}};
+  if (textured) {
+    w.doc["images"] = {{{"uri", "checker.png"}}};
+    w.doc["samplers"] = {{{"magFilter", 9728}, {"minFilter", 9728}}};
+    w.doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    w.doc["materials"][1]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+  }
   // The sphere's node undoes the unsigned short quantization: p = q / 65535 - 0.5.
   // The sphere sits on the floor: world = p + (0, 0.5, 0) = q / 65535 + (-0.5, 0, -0.5).
   nlohmann::json sphere_node = {{"mesh", 0}, {"translation", {0.0, 0.5, 0.0}}};
