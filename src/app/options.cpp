@@ -147,7 +147,7 @@ std::string usage(const std::string& command) {
         "  --env FILE           environment light: an equirectangular .exr or .hdr, +Y up\n"
         "  --env-rotate DEG     turn the environment about +Y (counter-clockwise from above)\n"
         "  --sky R,G,B          a uniform sky of that radiance (a scene with no light gets 1,1,1)\n"
-        "  --env-samples M      direct/many-light: directions sampled from the environment (default 64)\n"
+        "  --env-samples M      direct/many-light: directions sampled from the environment (default 256)\n"
         "  --stats FILE         write stage times and counts as JSON\n"
         "  --device NAME|INDEX  Vulkan device (see 'vsl devices'; default: the best GPU)\n"
         "  --validate           enable the Khronos validation layer; fail on any message\n"

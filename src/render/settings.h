@@ -44,7 +44,7 @@ struct RenderSettings {
   int spp = 1;                 // jittered G-buffer samples per pixel
   std::uint64_t seed = 1;
   int area_samples = 64;       // shadow-mapped point samples over all area emitters
-  int env_samples = 64;        // shadow-mapped directions sampled from the environment (direct and many-light)
+  int env_samples = 256;       // shadow-mapped directions sampled from the environment (docs/env-samples.md)
   int shadow_resolution = 512; // texels per shadow-map side
   float normal_offset = 1.5f;  // shadow normal offset, in texels
   std::size_t shadow_memory = std::size_t(256) << 20;  // bytes of shadow maps per batch

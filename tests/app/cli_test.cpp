@@ -55,6 +55,26 @@ TEST_F(Cli, HelpForEveryCommand) {
   EXPECT_NE(r.output.find("0: "), std::string::npos);
 }
 
+// The README's `vsl render` usage block is the help's option list, line for
+// line, so the documentation cannot drift from the program.
+TEST_F(Cli, ReadmeUsageIsTheHelp) {
+  std::ifstream in(VSL_SOURCE_DIR "/README.md");
+  std::string line, readme;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line == "vsl render [SCENE] [options]") inside = true;
+    else if (inside && line == "```") break;
+    else if (inside) readme += line + "\n";
+  }
+  ASSERT_FALSE(readme.empty()) << "no 'vsl render [SCENE] [options]' block in README.md";
+  const auto r = run_vsl("help render");
+  ASSERT_EQ(r.status, 0);
+  const std::size_t from = r.output.find("  -o FILE"), to = r.output.find("  -h, --help");
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  EXPECT_EQ(readme, r.output.substr(from, to - from));
+}
+
 TEST_F(Cli, BadFlagsAreRefused) {
   const std::string out = " -o " + path("x.exr") + " --quiet";
   expect_one_line_error(run_vsl(""), "no command");

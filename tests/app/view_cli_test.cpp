@@ -42,6 +42,24 @@ TEST(ViewCli, OneFrameIsTheHeadlessRender) {
   EXPECT_EQ(m.nonfinite, 0u);
 }
 
+// The environment in the viewer: a triangle under a sky, the sky behind it.
+TEST(ViewCli, EnvironmentFrameIsTheHeadlessRender) {
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is missing: bash tools/setup.sh installs it";
+  test::TempDir dir;
+  const std::string settings =
+      std::string("'") + VSL_TEST_DATA + "/textured.gltf' --res 64x48 --lights 500 --sky 0.3,0.5,0.8 --quiet";
+  auto v = run_view(settings + " --frames 1 --screenshot " + (dir / "view.exr"));
+  ASSERT_EQ(v.status, 0) << v.output;
+  auto r = run_vsl("render " + settings + " -o " + (dir / "render.exr"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Image a = read_exr(dir / "view.exr"), b = read_exr(dir / "render.exr");
+  EXPECT_LT(compare_images(a, b).relmse, 1e-6);
+  const auto corner = a.at(0, 0);  // the sky, seen directly
+  EXPECT_NEAR(corner[0], 0.3f, 1e-4f);
+  EXPECT_NEAR(corner[1], 0.5f, 1e-4f);
+  EXPECT_NEAR(corner[2], 0.8f, 1e-4f);
+}
+
 TEST(ViewCli, AccumulatedFramesApproachTheConvergedRender) {
   ASSERT_TRUE(have_xvfb());
   test::TempDir dir;
