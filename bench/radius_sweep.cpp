@@ -52,7 +52,6 @@ std::vector<Point> camera_points(const Scene& scene, const RayScene& rays, int c
     if (!rays.intersect(o, d, 1e30f, hit)) continue;
     const SurfacePoint sp = surface_at(scene, hit, d);
     if (sp.material < 0 || scene.materials[std::size_t(sp.material)].emissive()) continue;
-    const Material& m = scene.materials[std::size_t(sp.material)];
     pts.push_back({make_receiver(scene, sp, -d), sp.ng});
   }
   return pts;
@@ -106,7 +105,7 @@ int main(int argc, char** argv) {
       lo.seed = 1000 + std::uint64_t(s);
       const auto lights = packed(trace_lights(rays, scene, lo).lights, scene);
       GatherOptions g;
-      g.method = GatherMethod::Vpl;
+      g.method = Method::Vpl;
       g.indirect_only = true;
       tbb::parallel_for(std::size_t(0), pts.size(), [&](std::size_t i) {
         ref[i] += gather(rays, lights, pts[i].r, pts[i].ng, uint32_t(i), g, mag) / double(ref_sets);
@@ -144,7 +143,7 @@ int main(int argc, char** argv) {
           assign_indirect_radii(lights, scene, ro);
           const auto pk = packed(lights, scene);
           GatherOptions g;
-          g.method = GatherMethod::Vsl;
+          g.method = Method::Vsl;
           g.indirect_only = true;
           g.seed = uint32_t(seed);
           std::vector<glm::dvec3> est(pts.size());

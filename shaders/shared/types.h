@@ -121,10 +121,8 @@ VSL_END
 #define ROWS_BIND_MATRIX 12
 #define ROWS_BIND_ROW_LIGHTS 13
 
-// Many-light methods (specialization constant METHOD).
-#define METHOD_VSL 0
-#define METHOD_VPL 1
-#define METHOD_VPL_CLAMPED 2
+// Methods (specialization constant METHOD): shared/method.h.
+#include "shared/method.h"
 
 // G-buffer pass bindings.
 #define GBUF_SET_SCENE 0

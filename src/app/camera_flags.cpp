@@ -4,6 +4,7 @@
 #include "app/commands.h"
 #include "scene/builtin.h"
 #include "scene/camera.h"
+#include "scene/subdivide.h"
 
 namespace vsl {
 
@@ -24,6 +25,7 @@ void apply_camera_flags(const Options& o, Scene& scene) {
 
 Scene load_for_command(const Options& o) {
   Scene s = load_scene(o.scene);
+  if (o.subdivide > 0) subdivide(s, o.subdivide);
   apply_camera_flags(o, s);
   for (const std::string& w : s.warnings) std::fprintf(stderr, "vsl: warning: %s\n", w.c_str());
   if (!o.env.empty()) {

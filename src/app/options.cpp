@@ -148,6 +148,8 @@ std::string usage(const std::string& command) {
         "  --env-rotate DEG     turn the environment about +Y (counter-clockwise from above)\n"
         "  --sky R,G,B          a uniform sky of that radiance (a scene with no light gets 1,1,1)\n"
         "  --env-samples M      direct/many-light: directions sampled from the environment (default 256)\n"
+        "  --subdivide N        split the non-emissive triangles until the scene has N\n"
+        "                       (same surfaces, more triangles: for measuring scale)\n"
         "  --stats FILE         write stage times and counts as JSON\n"
         "  --device NAME|INDEX  Vulkan device (see 'vsl devices'; default: the best GPU)\n"
         "  --validate           enable the Khronos validation layer; fail on any message\n"
@@ -299,6 +301,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--env-rotate") o.env_rotate_degrees = parse_float(a, value(), -1e6, 1e6);
     else if (a == "--sky") o.sky = parse_rgb(a, value());
     else if (a == "--env-samples") r.env_samples = int(parse_int(a, value(), 1, 1 << 16));
+    else if (a == "--subdivide") o.subdivide = std::size_t(parse_int(a, value(), 1, 1 << 28));
     else if (a == "--frames" && o.command == "view") o.frames = int(parse_int(a, value(), 1, 1 << 30));
     else if (a == "--screenshot" && o.command == "view") o.screenshot = value();
     else if (a == "--camera-path" && o.command == "view") o.camera_path = value();

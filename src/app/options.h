@@ -35,6 +35,9 @@ struct Options {
   std::string env;
   float env_rotate_degrees = 0.0f;
   std::optional<std::array<float, 3>> sky;
+  // --subdivide N: split the non-emissive triangles until the scene has N
+  // (scene/subdivide.h), for measuring scale on unchanged geometry.
+  std::size_t subdivide = 0;
   // vsl view.
   int frames = 0;                 // --frames N: run N frames, then exit (0 = until closed)
   std::string screenshot;         // --screenshot FILE.exr|.png: written on exit (and by F12)

@@ -52,7 +52,6 @@ ShadingWork shading_work(const Scene& plane, const std::vector<shader::VslLight>
                          float multiplier) {
   ShadingWork w;
   const Camera cam = active_camera(plane);
-  const Material& m = plane.materials[0];
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       glm::vec3 o, d;

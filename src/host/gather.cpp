@@ -2,14 +2,9 @@
 
 #include <cmath>
 
-#include "shared/random.h"
-#include "shared/vsl.h"
+#include "shared/contribution.h"
 
 namespace vsl {
-
-std::uint32_t light_stream(std::uint32_t point, std::uint32_t light, std::uint32_t seed) {
-  return shader::hash_combine(shader::hash_combine(point, light), seed);
-}
 
 bool light_visible(const RayScene& rays, glm::vec3 x, glm::vec3 ng, const shader::VslLight& L,
                    float scene_magnitude) {
@@ -41,23 +36,8 @@ glm::dvec3 gather(const RayScene& rays, const std::vector<shader::VslLight>& lig
   for (std::uint32_t j = 0; j < lights.size(); ++j) {
     const shader::VslLight& L = lights[j];
     if (opt.indirect_only && L.extra.z < 0.5f) continue;
-    glm::vec3 c(0.0f);
-    switch (opt.method) {
-      case GatherMethod::Vsl: {
-        glm::vec3 axis;
-        const float sin2 = shader::vsl_cone(r, L, axis);
-        const uint32_t m = shader::vsl_sample_count(r, L, sin2, opt.sample_multiplier);
-        c = shader::vsl_contribution(r, shader::light_eval(L), m, light_stream(point, j, opt.seed), opt.crease);
-        break;
-      }
-      case GatherMethod::Vpl: c = shader::vpl_contribution(r, L, false, 0.0f); break;
-      case GatherMethod::VplClamped:
-        // Bounce-0 records are exact direct-light samples: never clamped
-        // (shaders/many_light.glsl does the same).
-        c = L.extra.z < 0.5f ? shader::vpl_contribution(r, L, false, 0.0f)
-                             : shader::vpl_contribution(r, L, true, opt.clamp);
-        break;
-    }
+    const glm::vec3 c = shader::light_contribution(r, L, shader::light_stream(point, j, opt.seed), int(opt.method),
+                                                   opt.clamp, opt.sample_multiplier, opt.crease);
     if (c.x <= 0.0f && c.y <= 0.0f && c.z <= 0.0f) continue;
     if (!light_visible(rays, r.x, ng, L, scene_magnitude)) continue;
     sum += glm::dvec3(c);

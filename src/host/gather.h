@@ -11,22 +11,18 @@
 
 #include "host/ray_scene.h"
 #include "shared/light.h"
+#include "shared/method.h"
 
 namespace vsl {
 
-enum class GatherMethod { Vsl, Vpl, VplClamped };
-
 struct GatherOptions {
-  GatherMethod method = GatherMethod::Vsl;
+  Method method = Method::Vsl;  // a many-light method
   float clamp = 0.0f;             // VplClamped: largest RGB channel per light
   float sample_multiplier = 1.0f; // Vsl: times vsl_sample_count
   bool crease = true;             // Vsl: the crease normalisation (shared/vsl.h), on as in RenderSettings
   bool indirect_only = false;     // skip bounce-0 lights
   std::uint32_t seed = 1;
 };
-
-// The sample stream of light j at pixel (or point) i: what the GPU uses too.
-std::uint32_t light_stream(std::uint32_t point, std::uint32_t light, std::uint32_t seed);
 
 // Whether light L is visible from x (offset along ng). Lights on surfaces
 // are offset along their own normal so their own surface does not occlude.

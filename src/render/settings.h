@@ -6,9 +6,10 @@
 #include <utility>
 #include <vector>
 
+#include "shared/method.h"
+
 namespace vsl {
 
-enum class Method { Vsl, Vpl, VplClamped, Direct, Pt };
 
 const char* method_name(Method m);
 

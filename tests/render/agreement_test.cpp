@@ -139,7 +139,7 @@ TEST_P(Agreement, PathTracerVplAndVsl) {
   for (int k = 1; k <= kVslRuns; ++k) {
     s.seed = std::uint64_t(k);
     std::vector<shader::VslLight> lights = make_virtual_lights(scene, s);
-    vsl_runs.push_back(test::cpu_many_light(scene, rays, lights, GatherMethod::Vsl, c.size, c.size, std::uint32_t(k)));
+    vsl_runs.push_back(test::cpu_many_light(scene, rays, lights, Method::Vsl, c.size, c.size, std::uint32_t(k)));
     if (k == 1) first_set = std::move(lights);
   }
   const std::vector<Estimate> vsl = test::region_estimates(vsl_runs, rs);

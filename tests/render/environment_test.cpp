@@ -137,7 +137,9 @@ TEST(Environment, MapSamplingMatchesItsPdf) {
     float pdf = 0.0f;
     const glm::vec3 d = env.sample(glm::vec2((k + 0.5f) / m, float(k * 0.6180339887 - std::floor(k * 0.6180339887))), pdf);
     ASSERT_GT(pdf, 0.0f);
-    if (std::abs(d.y) < 0.999f) EXPECT_NEAR(pdf, env.pdf(d), 1e-3f * pdf);  // (at the poles float d rounds)
+    if (std::abs(d.y) < 0.999f) {  // (at the poles float d rounds)
+      EXPECT_NEAR(pdf, env.pdf(d), 1e-3f * pdf);
+    }
     estimate += glm::dvec3(env.radiance(d)) / double(pdf) / double(m);
   }
   const glm::dvec3 exact = env.integral();

@@ -11,7 +11,7 @@
 #include "scene/camera.h"
 #include "render/many_light.h"
 #include "scene/builtin.h"
-#include "shared/vsl.h"
+#include "shared/contribution.h"
 #include "shared/vsl_cases.h"
 #include "support/gpu.h"
 #include "support/image_stats.h"
@@ -109,7 +109,7 @@ TEST(ManyLight, GpuColumnsMatchCpuEvaluation) {
             glm::vec3 axis;
             const float sin2 = shader::vsl_cone(rec, L, axis);
             c = shader::vsl_contribution(rec, shader::light_eval(L), shader::vsl_sample_count(rec, L, sin2, s.vsl_samples),
-                                         light_stream(pixel, j, uint32_t(s.seed)), s.vsl_crease);
+                                         shader::light_stream(pixel, j, uint32_t(s.seed)), s.vsl_crease);
           } else {
             c = shader::vpl_contribution(rec, L, method == Method::VplClamped,
                                          method == Method::VplClamped ? s.clamp : 0.0f);

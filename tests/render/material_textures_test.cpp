@@ -106,7 +106,7 @@ TEST(MaterialTextures, GpuMatchesCpuTexelForTexel) {
   s.method = Method::Vpl;
   s.cols = 0;
   const Image gpu = render_lights(*ctx, scene, s, lights).image;
-  const Image cpu = test::cpu_many_light(scene, rays, lights, GatherMethod::Vpl, s.width, s.height, 1u);
+  const Image cpu = test::cpu_many_light(scene, rays, lights, Method::Vpl, s.width, s.height, 1u);
   int compared = 0, close = 0;
   double sum_gpu = 0.0, sum_cpu = 0.0;
   for (int y = 0; y < s.height; ++y)
@@ -230,8 +230,8 @@ TEST(MaterialTextures, TransformEqualsPretransformedUvs) {
   s.cols = 0;
   const Image ga = render_lights(*ctx, a, s, lights).image, gb = render_lights(*ctx, b, s, lights).image;
   const RayScene ra(a), rb(b);
-  const Image ca = test::cpu_many_light(a, ra, lights, GatherMethod::Vpl, s.width, s.height, 1u);
-  const Image cb = test::cpu_many_light(b, rb, lights, GatherMethod::Vpl, s.width, s.height, 1u);
+  const Image ca = test::cpu_many_light(a, ra, lights, Method::Vpl, s.width, s.height, 1u);
+  const Image cb = test::cpu_many_light(b, rb, lights, Method::Vpl, s.width, s.height, 1u);
   double worst_gpu = 0.0, worst_cpu = 0.0;
   for (std::size_t i = 0; i < ga.rgba.size(); ++i) {
     if (i % 4 == 3) continue;

@@ -25,7 +25,7 @@ inline float scene_magnitude(const Scene& scene) {
 }
 
 inline Image cpu_many_light(const Scene& scene, const RayScene& rays, const std::vector<shader::VslLight>& lights,
-                            GatherMethod method, int width, int height, std::uint32_t seed, bool indirect_only = false,
+                            Method method, int width, int height, std::uint32_t seed, bool indirect_only = false,
                             bool crease = RenderSettings{}.vsl_crease) {
   const Camera cam = active_camera(scene);
   const float magnitude = scene_magnitude(scene);

@@ -48,7 +48,7 @@ inline std::vector<Image> cpu_vpl_runs(const Scene& scene, RenderSettings s, int
   std::vector<Image> out;
   for (int k = 1; k <= runs; ++k) {
     s.seed = std::uint64_t(k);
-    out.push_back(cpu_many_light(scene, rays, make_virtual_lights(scene, s), GatherMethod::Vpl, s.width, s.height,
+    out.push_back(cpu_many_light(scene, rays, make_virtual_lights(scene, s), Method::Vpl, s.width, s.height,
                                  std::uint32_t(k), s.indirect_only));
   }
   return out;
