@@ -39,12 +39,19 @@ const char* method_label(Method m) { return method_name(m); }
 // Runs the state's iterations of render_lights, each timed by the GPU
 // timestamps of `stage`; returns the mean seconds per iteration (0 after an
 // error, which is reported through the state) and the last stats.
+// A host stage (host_seconds) is timed by its wall clock instead.
+double stage_time(const RenderStats& stats, const char* stage) {
+  for (const auto& [name, t] : stats.host_seconds)
+    if (name == stage) return t;
+  return stats.time(stage);
+}
+
 double time_stage(State& st, Context& ctx, const Scene& scene, const RenderSettings& s,
                   const std::vector<shader::VslLight>& lights, const char* stage, RenderStats* last = nullptr) {
   double total = 0.0;
   for (auto _ : st) {
     RenderResult r = render_lights(ctx, scene, s, lights);
-    const double t = r.stats.time(stage);
+    const double t = stage_time(r.stats, stage);
     if (!(t > 0.0)) {
       st.SkipWithError((std::string("no GPU time for the ") + stage + " stage (timestamps unsupported?)").c_str());
       return 0.0;
@@ -107,14 +114,16 @@ void add_shadow_case(Context& ctx, const BenchConfig& cfg, int res, int per_batc
   })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(cfg.quick ? 1 : 3);
 }
 
-void add_rows_case(Context& ctx, const BenchConfig& cfg, int n_lights, int rows) {
-  const std::string name = "rows/lights:" + std::to_string(n_lights) + "/rows:" + std::to_string(rows);
-  benchmark::RegisterBenchmark(name.c_str(), [&ctx, n_lights, rows](State& st) {
+void add_rows_case(Context& ctx, const BenchConfig& cfg, RowsDevice device, int n_lights, int rows) {
+  const std::string name = std::string("rows/") + (device == RowsDevice::Host ? "host" : "gpu") +
+                           "/lights:" + std::to_string(n_lights) + "/rows:" + std::to_string(rows);
+  benchmark::RegisterBenchmark(name.c_str(), [&ctx, device, n_lights, rows](State& st) {
     const Scene plane = bench_plane({});
     const auto lights = bench_lights(plane, n_lights, 0.3f);
     RenderSettings s = base_settings(64);
     s.rows = rows;
     s.cols = 8;
+    s.rows_device = device;
     const double per = time_stage(st, ctx, plane, s, lights, "rows");
     st.counters["rows"] = rows;
     st.counters["pixels"] = rows;  // one sampled pixel per row
@@ -274,11 +283,13 @@ void register_cases(Context& ctx, const BenchConfig& cfg) {
     for (int batch : {1, 4, 16, 64}) add_shadow_case(ctx, cfg, 256, batch, 8);
     for (int cells : {1, 16, 64, 128}) add_shadow_case(ctx, cfg, 256, 16, cells);
   }
-  if (quick) {
-    add_rows_case(ctx, cfg, 1000, 32);
-  } else {
-    for (int n : {1000, 10000}) add_rows_case(ctx, cfg, n, 100);
-    add_rows_case(ctx, cfg, 10000, 300);
+  for (RowsDevice d : {RowsDevice::Host, RowsDevice::Gpu}) {
+    if (quick) {
+      add_rows_case(ctx, cfg, d, 1000, 32);
+    } else {
+      for (int n : {1000, 10000}) add_rows_case(ctx, cfg, d, n, 100);
+      add_rows_case(ctx, cfg, d, 10000, 300);
+    }
   }
   add_host_cases(cfg);
 }

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "host/ray_scene.h"
 #include "render/renderer.h"
 #include "shared/light.h"
 
@@ -16,10 +17,13 @@ RenderResult render_many(Context& ctx, const Scene& scene, const RenderSettings&
 // The host stage alone: traced, sized and packed lights (bounce-0 records
 // get radius 0: they sample the sources exactly). --indirect-only drops them.
 std::vector<shader::VslLight> make_virtual_lights(const Scene& scene, const RenderSettings& settings);
+std::vector<shader::VslLight> make_virtual_lights(const RayScene& rays, const Scene& scene, const RenderSettings& settings);
 
-// The GPU stages for a given light set (tests inject their own lights).
+// The rows, clustering and columns for a given light set (tests inject
+// their own lights). `rays`: the scene's BVH if the caller has one (host
+// rows build their own otherwise).
 RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSettings& settings,
-                           const std::vector<shader::VslLight>& lights);
+                           const std::vector<shader::VslLight>& lights, const RayScene* rays = nullptr);
 
 // Every method: direct goes to render_direct, the rest to render_many.
 RenderResult render(Context& ctx, const Scene& scene, const RenderSettings& settings);

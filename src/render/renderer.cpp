@@ -9,6 +9,7 @@
 #include "render/lights.h"
 #include "render/accumulate.h"
 #include "render/check.h"
+#include "render/pass_util.h"
 #include "render/shade_pass.h"
 #include "render/shadow_pass.h"
 
@@ -28,10 +29,7 @@ RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSetting
   // Lights and their batches: as many views per batch as the memory budget
   // and the layer limit allow.
   std::vector<GpuLight> lights = build_direct_lights(scene, s.area_samples, s.env_samples, s.seed);
-  const std::size_t layer_bytes = std::size_t(s.shadow_resolution) * s.shadow_resolution * 4;
-  uint32_t max_layers = uint32_t(std::min<std::size_t>(
-      {std::size_t(limits.maxImageArrayLayers), std::size_t(limits.maxFramebufferLayers),
-       std::max<std::size_t>(6, s.shadow_memory / layer_bytes)}));
+  const uint32_t max_layers = max_shadow_layers(ctx, s.shadow_resolution, s.shadow_memory);
   std::vector<GpuShadowView> views;
   std::vector<LightBatch> batches = make_batches(lights, max_layers, views);
   uint32_t layers_needed = 6;

@@ -13,12 +13,16 @@ namespace vsl {
 
 const char* method_name(Method m);
 
+// Where the MRCS rows are evaluated (render/rows.h).
+enum class RowsDevice { Host, Gpu };
+
 struct RenderSettings {
   Method method = Method::Vsl;
   // Many-light methods (vsl, vpl, vpl-clamped).
   std::uint64_t lights = 10000;  // virtual lights to trace
   int rows = 300;                // MRCS rows (sampled pixels)
   int cols = 300;                // MRCS columns (representatives); 0 = all lights
+  RowsDevice rows_device = RowsDevice::Host;  // docs/bench.md, "MRCS rows"
   int radius_k = 10;
   float radius_scale = 2.0f;    // measured with MRCS: docs/radius.md
   float vsl_samples = 1.0f;      // multiplier of the VSL sample count

@@ -1,5 +1,6 @@
 #include "scene/subdivide.h"
 
+#include <algorithm>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -66,12 +67,38 @@ void subdivide(Scene& scene, std::size_t min_triangles) {
   }
   if (splittable == 0) return;
   while (scene.triangle_count() < min_triangles) {
-    // Each pass adds 3 triangles and at most 3 vertices per split triangle.
-    const std::size_t new_tris = scene.triangle_count() + 3 * splittable;
-    if (3 * new_tris > 0xffffffffu || scene.vertices.size() + 3 * splittable > 0xffffffffu)
+    // The last pass splits only the largest primitives it needs (whole
+    // primitives, so no edge is split on one side only), to land near the
+    // target rather than up to 4x past it.
+    std::size_t need = min_triangles - scene.triangle_count();
+    std::vector<bool> now(split.size(), false);
+    if (3 * splittable <= need) {
+      now = split;
+    } else {
+      std::vector<std::size_t> order;
+      for (std::size_t p = 0; p < split.size(); ++p)
+        if (split[p]) order.push_back(p);
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return scene.primitives[a].index_count > scene.primitives[b].index_count;
+      });
+      for (std::size_t p : order) {
+        if (need == 0) break;
+        now[p] = true;
+        const std::size_t added = 3 * std::size_t(scene.primitives[p].index_count / 3);
+        need = added >= need ? 0 : need - added;
+      }
+    }
+    std::size_t splitting = 0;
+    for (std::size_t p = 0; p < now.size(); ++p)
+      if (now[p]) splitting += scene.primitives[p].index_count / 3;
+    // Each split triangle adds 3 triangles and at most 3 vertices.
+    const std::size_t new_tris = scene.triangle_count() + 3 * splitting;
+    if (3 * new_tris > 0xffffffffu || scene.vertices.size() + 3 * splitting > 0xffffffffu)
       fail("--subdivide ", min_triangles, ": ", new_tris, " triangles exceed 32-bit indices");
-    split_once(scene, split);
-    splittable *= 4;
+    split_once(scene, now);
+    splittable = 0;
+    for (std::size_t p = 0; p < split.size(); ++p)
+      if (split[p]) splittable += scene.primitives[p].index_count / 3;
   }
 }
 

@@ -14,7 +14,8 @@
 namespace vsl {
 
 // Subdivides until the scene has at least `min_triangles` triangles (none
-// when it has them already, or nothing can be split). Throws vsl::Error if
+// when it has them already, or nothing can be split); the last pass splits
+// only the largest primitives it needs, so the count lands near the target. Throws vsl::Error if
 // the result would not fit 32-bit indices.
 void subdivide(Scene& scene, std::size_t min_triangles);
 

@@ -224,9 +224,11 @@ TEST_F(Cli, EveryMethodRendersCleanly) {
       EXPECT_GE(j["counts"]["virtual_lights"].get<int>(), 800);
       EXPECT_EQ(j["counts"]["columns"].get<int>(), 24);
       EXPECT_EQ(j["counts"]["rows"].get<int>(), 16);
-      for (const char* stage : {"rows", "shadow_maps", "columns", "gbuffer"})
+      for (const char* stage : {"shadow_maps", "columns", "gbuffer"})
         EXPECT_TRUE(j["gpu_seconds"].contains(stage)) << method << " " << stage;
-      for (const char* stage : {"lights", "clustering"}) EXPECT_TRUE(j["host_seconds"].contains(stage)) << stage;
+      // The rows run on the host by default (--rows-on host).
+      for (const char* stage : {"bvh", "lights", "rows", "clustering"})
+        EXPECT_TRUE(j["host_seconds"].contains(stage)) << stage;
     }
   }
   expect_one_line_error(run_vsl("render --method photon -o " + path("x.exr")), "unknown method 'photon'");

@@ -260,6 +260,7 @@ TEST(ManyLight, RowBatchingDoesNotChangeTheResult) {
   s.rows = 40;
   s.cols = 30;
   s.light_shadow_resolution = 64;
+  s.rows_device = RowsDevice::Gpu;  // the rows' cube maps batched too
   auto ctx = test::make_test_context();
   const auto lights = make_virtual_lights(scene, s);
   const Image together = render_lights(*ctx, scene, s, lights).image;

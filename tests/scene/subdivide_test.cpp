@@ -41,7 +41,10 @@ TEST(Subdivide, KeepsAreaEmittersAndBoundsOnTableau) {
   Scene after = before;
   subdivide(after, 50000);
   EXPECT_GE(after.triangle_count(), 50000u);
-  EXPECT_LT(after.triangle_count(), 4 * 50000u + before.triangle_count());
+  // The last pass stops near the target: past it by at most the largest primitive's split.
+  std::size_t largest = 0;
+  for (const Primitive& p : after.primitives) largest = std::max<std::size_t>(largest, p.index_count / 3);
+  EXPECT_LE(after.triangle_count(), 50000u + largest);
   ASSERT_EQ(after.primitives.size(), before.primitives.size());
   for (std::size_t p = 0; p < before.primitives.size(); ++p) {
     const bool emits = before.materials[std::size_t(before.primitives[p].material)].emissive();
