@@ -33,7 +33,7 @@ vsl_layer(gpu)
 target_link_libraries(vsl_gpu PUBLIC vsl_core Vulkan::Vulkan)
 
 vsl_layer(render)
-target_link_libraries(vsl_render PUBLIC vsl_gpu vsl_host vsl_scene vsl_shaders PRIVATE TBB::tbb)
+target_link_libraries(vsl_render PUBLIC vsl_gpu vsl_host vsl_scene vsl_shaders PRIVATE TBB::tbb meshoptimizer::meshoptimizer)
 
 vsl_layer(view)
 # ImGui's backends are in Debian's static libimgui.a; they need GLFW and Vulkan.

@@ -146,6 +146,7 @@ int cmd_render(const Options& o) {
                    {"emissive_triangles", emissive_triangles(scene).size()},
                    {"shadowed_lights", r.stats.lights},
                    {"shadow_maps", r.stats.shadow_maps},
+                   {"shadow_triangles", r.stats.shadow_triangles},
                    {"batches", r.stats.batches},
                    {"virtual_lights", r.stats.virtual_lights},
                    {"rows", r.stats.rows},

@@ -243,6 +243,11 @@ Context::Context(const ContextOptions& opts) {
     want.pNext = &want12;
     want.features.shaderFloat64 = have.features.shaderFloat64;
     want.features.shaderImageGatherExtended = have.features.shaderImageGatherExtended;
+    // Culled shadow views draw through one indirect call per batch where
+    // these exist (render/shadow_pass.cpp; direct draws otherwise).
+    want.features.multiDrawIndirect = have.features.multiDrawIndirect;
+    want.features.drawIndirectFirstInstance = have.features.drawIndirectFirstInstance;
+    indirect_draws_ = have.features.multiDrawIndirect && have.features.drawIndirectFirstInstance;
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

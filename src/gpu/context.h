@@ -52,6 +52,8 @@ class Context {
   const VkPhysicalDeviceProperties& properties() const { return props_; }
   const std::string& device_name() const { return device_name_; }
   bool validation() const { return validation_; }
+  // multiDrawIndirect and drawIndirectFirstInstance, both enabled.
+  bool indirect_draws() const { return indirect_draws_; }
   VkSurfaceKHR surface() const { return surface_; }  // VK_NULL_HANDLE when headless
   // The queue's timestampValidBits: 0 = no timestamps on it; below 64 the
   // counter wraps, and differences are taken modulo 2^bits.
@@ -92,6 +94,7 @@ class Context {
   VkPhysicalDeviceMemoryProperties mem_props_{};
   std::string device_name_;
   bool validation_ = false;
+  bool indirect_draws_ = false;
   std::atomic<int> messages_{0};
   std::map<std::string, std::shared_ptr<void>> cache_;
   VkResult fault_ = VK_SUCCESS;  // injected by VSL_FAULT (tests)

@@ -61,6 +61,7 @@ Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, Gbuf
       }
     });
     for (const auto& [stage, t] : timer.collect()) stats.add_time(stage, t);
+    stats.shadow_triangles += shadow.triangles_drawn();
     progress.update(long(bi + 1));
   }
   progress.finish();

@@ -192,6 +192,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
                   true);
   view_buf.write(views.data(), views.size() * sizeof(GpuShadowView));
   ShadowPass shadow(ctx, gpu_scene, res, layers_needed, col_shadows.handle(), view_buf.handle());
+  if (s.shadow_cull) shadow.cull_with(cols.shadows, views);
 
   ImageDesc ad;
   ad.width = W;

@@ -49,6 +49,7 @@ RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSetting
   GbufferPass gbuffer(ctx, gpu_scene, W, H);
   ShadowPass shadow(ctx, gpu_scene, uint32_t(s.shadow_resolution), layers_needed,
                     light_buf.handle(), view_buf.handle());
+  if (s.shadow_cull) shadow.cull_with(lights, views);
   ImageDesc ad;
   ad.width = W;
   ad.height = H;

@@ -1,5 +1,7 @@
 #include "render/scene_gpu.h"
 
+#include <algorithm>
+
 #include "gpu/check.h"
 #include "gpu/context.h"
 #include "gpu/pipeline.h"
@@ -29,9 +31,13 @@ VkSamplerAddressMode address_mode(Wrap w) {
 }  // namespace
 
 SceneGpu::SceneGpu(Context& ctx, const Scene& scene) : scene_(&scene) {
-  vertices_ = upload_buffer(ctx, scene.vertices.data(), scene.vertices.size() * sizeof(Vertex),
+  // The triangles in the shadow clusters' order (each primitive's range
+  // is kept, so the G-buffer draws them as before).
+  ShadowClusters sorted = build_shadow_clusters(scene);
+  clusters_ = std::move(sorted.clusters);
+  vertices_ = upload_buffer(ctx, sorted.vertices.data(), sorted.vertices.size() * sizeof(Vertex),
                             VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-  indices_ = upload_buffer(ctx, scene.indices.data(), scene.indices.size() * sizeof(uint32_t),
+  indices_ = upload_buffer(ctx, sorted.indices.data(), sorted.indices.size() * sizeof(uint32_t),
                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
 
   std::vector<shader::GpuMaterial> mats;

@@ -1,4 +1,5 @@
-// The scene on the GPU: one vertex and one index buffer for everything, the
+// The scene on the GPU: one vertex and one index buffer for everything (its
+// shadow clusters alongside), the
 // material table, and one descriptor set per material for its four texture
 // slots (lavapipe cannot index sampler arrays dynamically). A texture is
 // uploaded as sRGB, as linear, or both, as its roles need; each gets the
@@ -11,6 +12,7 @@
 
 #include "gpu/handle.h"
 #include "gpu/resources.h"
+#include "render/shadow_clusters.h"
 #include "scene/scene.h"
 
 namespace vsl {
@@ -21,7 +23,9 @@ class SceneGpu {
 
   const Scene& scene() const { return *scene_; }
   VkBuffer vertices() const { return vertices_.handle(); }
+  // Each primitive's triangles spatially sorted (render/shadow_clusters.h).
   VkBuffer indices() const { return indices_.handle(); }
+  const std::vector<ShadowCluster>& clusters() const { return clusters_; }
   VkBuffer materials() const { return materials_.handle(); }
   VkDescriptorSetLayout material_set_layout() const { return material_layout_; }
   VkDescriptorSet material_set(int material) const { return material_sets_[material]; }
@@ -30,6 +34,7 @@ class SceneGpu {
   const Scene* scene_;
   Buffer vertices_;
   Buffer indices_;
+  std::vector<ShadowCluster> clusters_;
   Buffer materials_;
   std::vector<Image2D> srgb_;    // per Scene texture, when a colour role uses it
   std::vector<Image2D> linear_;  // per Scene texture, when a data role uses it

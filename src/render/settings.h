@@ -52,6 +52,7 @@ struct RenderSettings {
   int env_samples = 256;       // shadow-mapped directions sampled from the environment (docs/env-samples.md)
   int shadow_resolution = 512; // texels per shadow-map side
   float normal_offset = 1.5f;  // shadow normal offset, in texels
+  bool shadow_cull = true;     // draw only the clusters each shadow view can see (render/shadow_clusters.h)
   std::size_t shadow_memory = std::size_t(256) << 20;  // bytes of shadow maps per batch
   bool quiet = false;
   bool check = false;  // --check: count NaN/Inf after each stage (RenderStats::nonfinite)
@@ -61,6 +62,7 @@ struct RenderStats {
   std::vector<std::pair<std::string, double>> stage_seconds;  // GPU time per stage
   std::size_t lights = 0;       // shadow-mapped lights (punctual + area samples)
   std::size_t shadow_maps = 0;  // rendered views (cube faces and ortho maps)
+  std::uint64_t shadow_triangles = 0;  // triangles drawn into them, summed over views (after culling)
   int batches = 0;
   std::vector<std::pair<std::string, double>> host_seconds;  // CPU stages
   std::size_t virtual_lights = 0;  // traced (after --indirect-only)

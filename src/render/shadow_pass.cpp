@@ -15,7 +15,7 @@ namespace vsl {
 
 ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution, uint32_t layers,
                        VkBuffer lights, VkBuffer views)
-    : scene_(&scene), resolution_(resolution), layers_(layers) {
+    : scene_(&scene), resolution_(resolution), layers_(layers), ctx_(&ctx) {
   ImageDesc d;
   d.format = VK_FORMAT_D32_SFLOAT;
   d.width = d.height = resolution;
@@ -83,6 +83,20 @@ ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution,
   }
 }
 
+void ShadowPass::cull_with(std::vector<GpuLight> lights, std::vector<GpuShadowView> views) {
+  host_lights_ = std::move(lights);
+  host_views_ = std::move(views);
+  culling_ = true;
+}
+
+namespace {
+
+struct Run {
+  uint32_t first_index, index_count, view;
+};
+
+}  // namespace
+
 void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count) {
   VkClearValue clear{};
   clear.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
@@ -98,8 +112,8 @@ void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_c
   vkCmdSetViewport(cb, 0, 1, &vp);
   vkCmdSetScissor(cb, 0, 1, &sc);
   const Scene& scene = scene_->scene();
-  const uint32_t index_count = uint32_t(scene.indices.size());
-  if (view_count > 0 && index_count > 0) {
+  triangles_drawn_ = 0;
+  if (view_count > 0 && !scene.indices.empty()) {
     VkDeviceSize offset = 0;
     VkBuffer vb = scene_->vertices();
     vkCmdBindVertexBuffers(cb, 0, 1, &vb, &offset);
@@ -108,22 +122,86 @@ void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_c
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
     vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-    if (!cutouts_) {
-      vkCmdDrawIndexed(cb, index_count, view_count, 0, 0, 0);
+
+    // Per primitive, the runs of index buffer each view draws: the whole
+    // primitive, or (culling) its surviving clusters merged where adjacent.
+    std::vector<std::vector<Run>> runs(scene.primitives.size());
+    if (culling_) {
+      const std::vector<ShadowCluster>& clusters = scene_->clusters();
+      for (uint32_t v = 0; v < view_count; ++v) {
+        const GpuShadowView& view = host_views_[first_view + v];
+        const GpuLight& light = host_lights_[view.light];
+        for (const ShadowCluster& c : clusters) {
+          if (!cluster_in_view(c, light, view.face)) continue;
+          std::vector<Run>& r = runs[std::size_t(c.primitive)];
+          if (!r.empty() && r.back().view == v && r.back().first_index + r.back().index_count == c.first_index)
+            r.back().index_count += c.index_count;
+          else
+            r.push_back({c.first_index, c.index_count, v});
+        }
+      }
     } else {
-      for (const Primitive& p : scene.primitives)
-        if (scene.materials[std::size_t(p.material)].alpha_mode == AlphaMode::Opaque && p.index_count > 0)
-          vkCmdDrawIndexed(cb, p.index_count, view_count, p.first_index, 0, 0);
+      for (std::size_t p = 0; p < scene.primitives.size(); ++p)
+        if (scene.primitives[p].index_count > 0)
+          runs[p].push_back({scene.primitives[p].first_index, scene.primitives[p].index_count, ~0u});
+    }
+    // Draw commands: opaque primitives first (one pipeline), then each
+    // cut-out primitive with its material's textures.
+    std::vector<VkDrawIndexedIndirectCommand> cmds;
+    struct Group {
+      int primitive;  // -1: every opaque primitive
+      std::size_t first, count;
+    };
+    std::vector<Group> groups;
+    auto add_runs = [&](std::size_t p) {
+      for (const Run& r : runs[p]) {
+        const uint32_t instances = r.view == ~0u ? view_count : 1;
+        cmds.push_back({r.index_count, instances, r.first_index, 0, r.view == ~0u ? 0u : r.view});
+        triangles_drawn_ += std::uint64_t(r.index_count / 3) * instances;
+      }
+    };
+    groups.push_back({-1, 0, 0});
+    for (std::size_t p = 0; p < scene.primitives.size(); ++p)
+      if (scene.materials[std::size_t(scene.primitives[p].material)].alpha_mode == AlphaMode::Opaque) add_runs(p);
+    groups.back().count = cmds.size();
+    for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
+      if (scene.materials[std::size_t(scene.primitives[p].material)].alpha_mode == AlphaMode::Opaque || runs[p].empty())
+        continue;
+      groups.push_back({int(p), cmds.size(), 0});
+      add_runs(p);
+      groups.back().count = cmds.size() - groups.back().first;
+    }
+    const bool indirect = ctx_->indirect_draws() && culling_;
+    if (indirect) {
+      const std::size_t bytes = std::max<std::size_t>(cmds.size(), 1) * sizeof(VkDrawIndexedIndirectCommand);
+      if (commands_.size() < bytes) commands_ = Buffer(*ctx_, bytes + bytes / 2, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, true);
+      commands_.write(cmds.data(), cmds.size() * sizeof(VkDrawIndexedIndirectCommand));
+    }
+    const uint32_t max_draws = std::max(1u, ctx_->properties().limits.maxDrawIndirectCount);
+    auto issue = [&](const Group& g) {
+      if (indirect) {
+        for (std::size_t k = 0; k < g.count; k += max_draws)
+          vkCmdDrawIndexedIndirect(cb, commands_.handle(), (g.first + k) * sizeof(VkDrawIndexedIndirectCommand),
+                                   uint32_t(std::min<std::size_t>(max_draws, g.count - k)),
+                                   sizeof(VkDrawIndexedIndirectCommand));
+      } else {
+        for (std::size_t k = g.first; k < g.first + g.count; ++k)
+          vkCmdDrawIndexed(cb, cmds[k].indexCount, cmds[k].instanceCount, cmds[k].firstIndex, 0, cmds[k].firstInstance);
+      }
+    };
+    issue(groups[0]);
+    if (groups.size() > 1) {
       vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, alpha_pipeline_);
       vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, alpha_layout_, 0, 1, &set_, 0, nullptr);
-      for (const Primitive& p : scene.primitives) {
-        if (scene.materials[std::size_t(p.material)].alpha_mode == AlphaMode::Opaque || p.index_count == 0) continue;
-        VkDescriptorSet ms = scene_->material_set(p.material);
+      for (std::size_t gi = 1; gi < groups.size(); ++gi) {
+        const int p = groups[gi].primitive;
+        const int material = scene.primitives[std::size_t(p)].material;
+        VkDescriptorSet ms = scene_->material_set(material);
         vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, alpha_layout_, 1, 1, &ms, 0, nullptr);
-        push.material = uint32_t(p.material);
+        push.material = uint32_t(material);
         vkCmdPushConstants(cb, alpha_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(push), &push);
-        vkCmdDrawIndexed(cb, p.index_count, view_count, p.first_index, 0, 0);
+        issue(groups[gi]);
       }
     }
   }

@@ -5,8 +5,11 @@
 // through a fragment shader that discards their holes.
 #pragma once
 
+#include <vector>
+
 #include "gpu/handle.h"
 #include "gpu/resources.h"
+#include "render/lights.h"
 #include "render/scene_gpu.h"
 
 namespace vsl {
@@ -17,7 +20,15 @@ class ShadowPass {
   // GpuLight and GpuShadowView.
   ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution, uint32_t layers,
              VkBuffer lights, VkBuffer views);
+  // Culls the scene's clusters per view from here on (render/shadow_clusters.h):
+  // host copies of the buffers' lights and views.
+  void cull_with(std::vector<GpuLight> lights, std::vector<GpuShadowView> views);
+  // Draws views [first_view, first_view + view_count). With culling, the
+  // draw commands live in one buffer until the next record(): submit and
+  // wait in between (every caller does).
   void record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count);
+  // Triangles the last record() drew, summed over its views.
+  std::uint64_t triangles_drawn() const { return triangles_drawn_; }
   const Image2D& maps() const { return maps_; }
   VkSampler compare_sampler() const { return sampler_; }
   uint32_t resolution() const { return resolution_; }
@@ -37,6 +48,13 @@ class ShadowPass {
   bool cutouts_ = false;
   PipelineLayout alpha_layout_;
   PipelineHandle alpha_pipeline_;
+  // Culling.
+  Context* ctx_ = nullptr;
+  bool culling_ = false;
+  std::vector<GpuLight> host_lights_;
+  std::vector<GpuShadowView> host_views_;
+  Buffer commands_;
+  std::uint64_t triangles_drawn_ = 0;
 };
 
 }  // namespace vsl

@@ -314,6 +314,11 @@ TEST(MaterialTextures, MaskCutOutIsTheHole) {
   const double direct = mean_abs_diff(render(*ctx, cut, s).image, render(*ctx, hole, s).image, ref);
   std::printf("MASK cut-out vs cut geometry: direct, mean |difference| / mean %.4f\n", direct / ref);
   EXPECT_LT(direct / ref, 0.01);  // the bilinear edge of the alpha against the straight cut: a pixel column
+  // Culled shadow views draw the cut-outs through their own pipeline too.
+  RenderSettings unculled = s;
+  unculled.shadow_cull = false;
+  const double culling = mean_abs_diff(render(*ctx, cut, s).image, render(*ctx, cut, unculled).image, ref);
+  EXPECT_EQ(culling, 0.0);
   const RayScene rc(cut), rh(hole);
   PathTracerOptions po;
   po.width = po.height = 48;
