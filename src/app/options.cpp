@@ -150,6 +150,8 @@ std::string usage(const std::string& command) {
         "  --area-samples M     direct: point samples over the area lights (default 64)\n"
         "  --shadow-res P       shadow-map resolution (default 512 direct, 256 virtual lights)\n"
         "  --shadow-cull on|off draw only the triangle clusters each shadow view sees (default on)\n"
+        "  --shadow-simplify E  simplify the shadow geometry to error E, a fraction of the\n"
+        "                       scene's size; 0 = the full geometry (default 1e-4)\n"
         "  --exposure EV        PNG exposure in stops (default 0)\n"
         "  --look-at E,T[,U]    camera at E looking at T (x,y,z each), up U (default +Y)\n"
         "  --fov DEG            vertical field of view (default: the scene camera's)\n"
@@ -282,6 +284,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--seed") r.seed = std::uint64_t(parse_int(a, value(), 0, std::numeric_limits<long long>::max()));
     else if (a == "--area-samples") r.area_samples = int(parse_int(a, value(), 0, 1 << 20));
     else if (a == "--shadow-res") r.shadow_resolution = r.light_shadow_resolution = int(parse_int(a, value(), 16, 16384));
+    else if (a == "--shadow-simplify") r.shadow_simplify = parse_float(a, value(), 0.0, 0.5);
     else if (a == "--shadow-cull") r.shadow_cull = parse_switch(a, value());
     else if (a == "--method") r.method = parse_method(value());
     else if (a == "--rows") r.rows = int(parse_int(a, value(), 1, 4096));

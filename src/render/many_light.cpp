@@ -129,7 +129,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     fail("--lights ", s.lights, ": ", N, " virtual lights exceed this device's storage-buffer limit of ",
          limits.maxStorageBufferRange / sizeof(shader::VslLight), " lights");
 
-  SceneGpu gpu_scene(ctx, scene);
+  SceneGpu gpu_scene(ctx, scene, s.shadow_simplify);
   GbufferPass gbuffer(ctx, gpu_scene, W, H);
   GpuTimer timer(ctx);
   const std::size_t budget = s.shadow_memory;

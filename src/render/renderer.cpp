@@ -38,7 +38,7 @@ RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSetting
   result.stats.shadow_maps = views.size();
   result.stats.batches = int(batches.size());
 
-  SceneGpu gpu_scene(ctx, scene);
+  SceneGpu gpu_scene(ctx, scene, s.shadow_simplify);
   Buffer light_buf(ctx, std::max<std::size_t>(lights.size(), 1) * sizeof(GpuLight),
                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   light_buf.write(lights.data(), lights.size() * sizeof(GpuLight));

@@ -30,11 +30,16 @@ VkSamplerAddressMode address_mode(Wrap w) {
 
 }  // namespace
 
-SceneGpu::SceneGpu(Context& ctx, const Scene& scene) : scene_(&scene) {
+SceneGpu::SceneGpu(Context& ctx, const Scene& scene, float shadow_simplify) : scene_(&scene) {
   // The triangles in the shadow clusters' order (each primitive's range
   // is kept, so the G-buffer draws them as before).
-  ShadowClusters sorted = build_shadow_clusters(scene);
+  ShadowClusters sorted = build_shadow_clusters(scene, shadow_simplify);
   clusters_ = std::move(sorted.clusters);
+  shadow_primitives_ = std::move(sorted.shadow_primitives);
+  shadow_triangles_ = sorted.shadow_indices.size() / 3;
+  if (shadow_simplify > 0.0f)
+    shadow_indices_ = upload_buffer(ctx, sorted.shadow_indices.data(), sorted.shadow_indices.size() * sizeof(uint32_t),
+                                    VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   vertices_ = upload_buffer(ctx, sorted.vertices.data(), sorted.vertices.size() * sizeof(Vertex),
                             VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   indices_ = upload_buffer(ctx, sorted.indices.data(), sorted.indices.size() * sizeof(uint32_t),

@@ -52,6 +52,10 @@ struct RenderSettings {
   int env_samples = 256;       // shadow-mapped directions sampled from the environment (docs/env-samples.md)
   int shadow_resolution = 512; // texels per shadow-map side
   float normal_offset = 1.5f;  // shadow normal offset, in texels
+  // Shadow geometry simplified to this error, a fraction of the scene's
+  // extent (0 = off). 1e-4 is a few percent of a 256^2 cube-map texel a
+  // scene radius away; docs/bench.md measures the trade.
+  float shadow_simplify = 1e-4f;
   bool shadow_cull = true;     // draw only the clusters each shadow view can see (render/shadow_clusters.h)
   std::size_t shadow_memory = std::size_t(256) << 20;  // bytes of shadow maps per batch
   bool quiet = false;

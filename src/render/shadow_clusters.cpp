@@ -9,7 +9,7 @@
 
 namespace vsl {
 
-ShadowClusters build_shadow_clusters(const Scene& scene, std::uint32_t per_cluster) {
+ShadowClusters build_shadow_clusters(const Scene& scene, float simplify_error, std::uint32_t per_cluster) {
   ShadowClusters out;
   out.indices = scene.indices;
   per_cluster = std::max(per_cluster, 1u);
@@ -24,10 +24,35 @@ ShadowClusters build_shadow_clusters(const Scene& scene, std::uint32_t per_clust
   if (!out.indices.empty())
     out.vertices.resize(meshopt_optimizeVertexFetch(out.vertices.data(), out.indices.data(), out.indices.size(),
                                                     scene.vertices.data(), scene.vertices.size(), sizeof(Vertex)));
-  for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
-    const Primitive& prim = scene.primitives[p];
+  // The shadow maps' triangles: simplified per primitive (then sorted
+  // again, for tight clusters), or all of them.
+  out.shadow_primitives = scene.primitives;
+  if (simplify_error > 0.0f && !out.vertices.empty()) {
+    for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
+      const Primitive& prim = scene.primitives[p];
+      Primitive& sp = out.shadow_primitives[p];
+      sp.first_index = std::uint32_t(out.shadow_indices.size());
+      const std::uint32_t* src = out.indices.data() + prim.first_index;
+      if (scene.materials[std::size_t(prim.material)].alpha_mode != AlphaMode::Opaque || prim.index_count < 3) {
+        out.shadow_indices.insert(out.shadow_indices.end(), src, src + prim.index_count);
+      } else {
+        std::vector<std::uint32_t> simple(prim.index_count);
+        simple.resize(meshopt_simplify(simple.data(), src, prim.index_count, &out.vertices[0].position.x,
+                                       out.vertices.size(), sizeof(Vertex), 0, simplify_error, 0, nullptr));
+        std::vector<std::uint32_t> sorted(simple.size());
+        meshopt_spatialSortTriangles(sorted.data(), simple.data(), simple.size(), &out.vertices[0].position.x,
+                                     out.vertices.size(), sizeof(Vertex));
+        out.shadow_indices.insert(out.shadow_indices.end(), sorted.begin(), sorted.end());
+      }
+      sp.index_count = std::uint32_t(out.shadow_indices.size()) - sp.first_index;
+    }
+  } else {
+    out.shadow_indices = out.indices;
+  }
+  for (std::size_t p = 0; p < out.shadow_primitives.size(); ++p) {
+    const Primitive& prim = out.shadow_primitives[p];
     if (prim.index_count < 3) continue;
-    const std::uint32_t* range = out.indices.data() + prim.first_index;
+    const std::uint32_t* range = out.shadow_indices.data() + prim.first_index;
     for (std::uint32_t k = 0; k < prim.index_count; k += 3 * per_cluster) {
       ShadowCluster c;
       c.first_index = prim.first_index + k;

@@ -112,12 +112,13 @@ void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_c
   vkCmdSetViewport(cb, 0, 1, &vp);
   vkCmdSetScissor(cb, 0, 1, &sc);
   const Scene& scene = scene_->scene();
+  const std::vector<Primitive>& prims = scene_->shadow_primitives();
   triangles_drawn_ = 0;
-  if (view_count > 0 && !scene.indices.empty()) {
+  if (view_count > 0 && scene_->shadow_triangle_count() > 0) {
     VkDeviceSize offset = 0;
     VkBuffer vb = scene_->vertices();
     vkCmdBindVertexBuffers(cb, 0, 1, &vb, &offset);
-    vkCmdBindIndexBuffer(cb, scene_->indices(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdBindIndexBuffer(cb, scene_->shadow_indices(), 0, VK_INDEX_TYPE_UINT32);
     shader::ShadowPush push{first_view, resolution_, 0, 0};
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
@@ -125,7 +126,7 @@ void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_c
 
     // Per primitive, the runs of index buffer each view draws: the whole
     // primitive, or (culling) its surviving clusters merged where adjacent.
-    std::vector<std::vector<Run>> runs(scene.primitives.size());
+    std::vector<std::vector<Run>> runs(prims.size());
     if (culling_) {
       const std::vector<ShadowCluster>& clusters = scene_->clusters();
       for (uint32_t v = 0; v < view_count; ++v) {
@@ -141,9 +142,8 @@ void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_c
         }
       }
     } else {
-      for (std::size_t p = 0; p < scene.primitives.size(); ++p)
-        if (scene.primitives[p].index_count > 0)
-          runs[p].push_back({scene.primitives[p].first_index, scene.primitives[p].index_count, ~0u});
+      for (std::size_t p = 0; p < prims.size(); ++p)
+        if (prims[p].index_count > 0) runs[p].push_back({prims[p].first_index, prims[p].index_count, ~0u});
     }
     // Draw commands: opaque primitives first (one pipeline), then each
     // cut-out primitive with its material's textures.
@@ -161,11 +161,11 @@ void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_c
       }
     };
     groups.push_back({-1, 0, 0});
-    for (std::size_t p = 0; p < scene.primitives.size(); ++p)
-      if (scene.materials[std::size_t(scene.primitives[p].material)].alpha_mode == AlphaMode::Opaque) add_runs(p);
+    for (std::size_t p = 0; p < prims.size(); ++p)
+      if (scene.materials[std::size_t(prims[p].material)].alpha_mode == AlphaMode::Opaque) add_runs(p);
     groups.back().count = cmds.size();
-    for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
-      if (scene.materials[std::size_t(scene.primitives[p].material)].alpha_mode == AlphaMode::Opaque || runs[p].empty())
+    for (std::size_t p = 0; p < prims.size(); ++p) {
+      if (scene.materials[std::size_t(prims[p].material)].alpha_mode == AlphaMode::Opaque || runs[p].empty())
         continue;
       groups.push_back({int(p), cmds.size(), 0});
       add_runs(p);
@@ -195,7 +195,7 @@ void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_c
       vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, alpha_layout_, 0, 1, &set_, 0, nullptr);
       for (std::size_t gi = 1; gi < groups.size(); ++gi) {
         const int p = groups[gi].primitive;
-        const int material = scene.primitives[std::size_t(p)].material;
+        const int material = prims[std::size_t(p)].material;
         VkDescriptorSet ms = scene_->material_set(material);
         vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, alpha_layout_, 1, 1, &ms, 0, nullptr);
         push.material = uint32_t(material);

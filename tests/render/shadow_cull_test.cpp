@@ -24,7 +24,7 @@ namespace {
 TEST(ShadowCull, KeepsEveryClusterWithAVertexInTheView) {
   Scene scene = load_scene("tableau");
   subdivide(scene, 40000);
-  const ShadowClusters sc = build_shadow_clusters(scene, 64);
+  const ShadowClusters sc = build_shadow_clusters(scene, 0.0f, 64);
   ASSERT_GT(sc.clusters.size(), 100u);
   std::size_t tris = 0;
   for (const ShadowCluster& c : sc.clusters) tris += c.index_count / 3;
@@ -95,6 +95,44 @@ TEST(ShadowCull, CulledRendersAreTheUnculledImage) {
     std::printf("%s: shadow triangles %llu culled, %llu all\n", c.name, (unsigned long long)culled.stats.shadow_triangles,
                 (unsigned long long)all.stats.shadow_triangles);
   }
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// The default simplification (1e-4 of the scene's extent) collapses the
+// split planes back towards the original triangles, and the image barely
+// moves: its relMSE against the full geometry is far below the method's
+// own error (docs/consistency.md: ~0.04).
+TEST(ShadowCull, SimplifiedShadowGeometryKeepsTheImage) {
+  auto ctx = test::make_test_context();
+  Scene scene = load_scene("tableau");
+  const std::size_t original = scene.triangle_count();
+  subdivide(scene, 30000);
+  RenderSettings s;
+  s.quiet = true;
+  s.width = s.height = 48;
+  s.lights = 2000;
+  s.rows = 64;
+  s.cols = 64;
+  s.light_shadow_resolution = 128;
+  ASSERT_GT(s.shadow_simplify, 0.0f);
+  const RenderResult simple = render(*ctx, scene, s);
+  const ShadowClusters sc = build_shadow_clusters(scene, s.shadow_simplify);
+  s.shadow_simplify = 0.0f;
+  const RenderResult full = render(*ctx, scene, s);
+  const std::size_t kept = sc.shadow_indices.size() / 3;
+  std::printf("shadow triangles: %zu of %zu (the scene before splitting had %zu)\n", kept, scene.triangle_count(), original);
+  EXPECT_LT(kept, scene.triangle_count() / 2);
+  EXPECT_LT(simple.stats.shadow_triangles, full.stats.shadow_triangles / 2);
+  double se = 0.0, ref = 0.0;
+  for (std::size_t i = 0; i < full.image.rgba.size(); i += 4)
+    for (int c = 0; c < 3; ++c) {
+      const double d = double(simple.image.rgba[i + c]) - full.image.rgba[i + c];
+      se += d * d;
+      ref += double(full.image.rgba[i + c]) * full.image.rgba[i + c];
+    }
+  ASSERT_GT(ref, 0.0);
+  std::printf("image: relative squared error against the full shadow geometry %.2e\n", se / ref);
+  EXPECT_LT(se / ref, 1e-3);
   EXPECT_EQ(ctx->validation_messages(), 0);
 }
 
