@@ -14,6 +14,7 @@ layout(binding = SHADE_BIND_ACCUM, rgba32f) uniform image2D accum;
 layout(std430, binding = SHADE_BIND_LIGHTS) readonly buffer Lights { VslLight lights[]; };
 layout(std430, binding = SHADE_BIND_SHADOW_INFO) readonly buffer Shadows { GpuLight shadows[]; };
 layout(binding = SHADE_BIND_SHADOW) uniform sampler2DArrayShadow shadow_maps;
+layout(std430, binding = SHADE_BIND_LIGHT_EVALS) readonly buffer Evals { PackedLightEval evals[]; };
 
 layout(push_constant) uniform Push { ShadePush pc; };
 
@@ -46,7 +47,7 @@ void main() {
       float vis = shadow_visibility(shadow_maps, S, r.x, ng, res, k_offset);
       if (vis <= 0.0) continue;
       uint stream = light_stream(pixel, uint(S.intensity.y), seed);
-      vec3 c = light_contribution(r, L, stream, clamp_max, multiplier);
+      vec3 c = light_contribution(r, unpack_light_eval(L, evals[first + i]), stream, clamp_max, multiplier);
       sum += (vis * S.intensity.x) * c;
     }
   }

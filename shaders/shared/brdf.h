@@ -29,6 +29,14 @@ struct Frame {
   vec3 n;
 };
 
+// Schlick's (1 - c)^5 by multiplication: pow() costs an exp2 and a log2
+// on CPU drivers such as lavapipe.
+VSL_INLINE float schlick_weight(float c) {
+  float m = clamp(1.0f - c, 0.0f, 1.0f);
+  float m2 = m * m;
+  return m2 * m2 * m;
+}
+
 // Below this alpha the GGX lobe is narrower than float32 can evaluate
 // stably (METHOD.md section 9); such surfaces are treated as this sharp.
 #define VSL_MIN_ALPHA 1e-4
@@ -102,7 +110,7 @@ VSL_INLINE vec3 brdf_eval(BrdfParams p, Frame f, vec3 w_o, vec3 w_i) {
   float v = smith_v(dot(f.t, w_o), dot(f.b, w_o), nv, dot(f.t, w_i), dot(f.b, w_i), nl,
                     p.alpha_t, p.alpha_b);
   float specular = d * v;
-  float schlick = pow(1.0f - vh, 5.0f);
+  float schlick = schlick_weight(vh);
   vec3 diffuse = p.base_color * float(VSL_INV_PI);
   vec3 f_metal = p.base_color + (vec3(1.0f) - p.base_color) * schlick;
   vec3 f_diel = p.dielectric_f0 + (vec3(p.dielectric_f90) - p.dielectric_f0) * schlick;
@@ -118,7 +126,7 @@ VSL_INLINE vec3 brdf_eval_diffuse(BrdfParams p, Frame f, vec3 w_o, vec3 w_i) {
   vec3 h = w_o + w_i;
   float hl = length(h);
   float vh = hl > 1e-12f ? clamp(dot(w_o, h / hl), 0.0f, 1.0f) : 0.0f;
-  float schlick = pow(1.0f - vh, 5.0f);
+  float schlick = schlick_weight(vh);
   vec3 f_diel = p.dielectric_f0 + (vec3(p.dielectric_f90) - p.dielectric_f0) * schlick;
   return (vec3(1.0f) - f_diel) * p.base_color * ((1.0f - p.metallic) * float(VSL_INV_PI));
 }
@@ -134,7 +142,7 @@ VSL_INLINE float max3(vec3 v) { return max(v.x, max(v.y, v.z)); }
 // Probability of picking the specular lobe, from the lobes' albedo guesses
 // (Schlick at the view angle for the specular, the base colour for diffuse).
 VSL_INLINE float specular_probability(BrdfParams p, float nv) {
-  float schlick = pow(1.0f - clamp(nv, 0.0f, 1.0f), 5.0f);
+  float schlick = schlick_weight(nv);
   vec3 fd = p.dielectric_f0 + (vec3(p.dielectric_f90) - p.dielectric_f0) * schlick;
   float ws = mix(max3(fd), 1.0f, p.metallic);
   float wd = (1.0f - p.metallic) * (1.0f - max3(fd)) * max3(p.base_color);

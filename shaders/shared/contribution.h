@@ -15,20 +15,25 @@ VSL_INLINE uint light_stream(uint point, uint light, uint seed) {
   return hash_combine(hash_combine(point, light), seed);
 }
 
-// method: METHOD_VSL, METHOD_VPL or METHOD_VPL_CLAMPED (shared/types.h).
-VSL_INLINE vec3 light_contribution(Receiver r, VslLight L, uint stream, int method, float clamp_max,
+// method: METHOD_VSL, METHOD_VPL or METHOD_VPL_CLAMPED (shared/types.h);
+// e: light_eval(e.L), or its unpacked form (the same values).
+VSL_INLINE vec3 light_contribution(Receiver r, LightEval e, uint stream, int method, float clamp_max,
                                    float multiplier, bool crease) {
   // Bounce-0 records are exact samples of the direct light: never clamped
   // and never diffuse-only.
-  bool direct = L.extra.z < 0.5f;
-  if (method == METHOD_VPL) return vpl_contribution(r, L, false, 0.0f);
+  bool direct = e.L.extra.z < 0.5f;
+  if (method == METHOD_VPL) return vpl_contribution(r, e.L, false, 0.0f);
   if (method == METHOD_VPL_CLAMPED)
-    return direct ? vpl_contribution(r, L, false, 0.0f) : vpl_contribution(r, L, true, clamp_max);
-  LightEval e = light_eval(L);
+    return direct ? vpl_contribution(r, e.L, false, 0.0f) : vpl_contribution(r, e.L, true, clamp_max);
   vec3 axis;
-  float sin2 = vsl_cone(r, L, axis);
+  float sin2 = vsl_cone(r, e.L, axis);
   uint m = vsl_sample_count(r, e, sin2, multiplier);
   return vsl_contribution(r, e, m, stream, crease);
+}
+
+VSL_INLINE vec3 light_contribution(Receiver r, VslLight L, uint stream, int method, float clamp_max,
+                                   float multiplier, bool crease) {
+  return light_contribution(r, light_eval(L), stream, method, clamp_max, multiplier, crease);
 }
 
 VSL_END

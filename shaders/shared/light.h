@@ -85,6 +85,47 @@ VSL_INLINE LightEval light_eval(VslLight L) {
   return e;
 }
 
+// A LightEval as a buffer holds it (96 bytes, std430: vec4s only), made once
+// per light on the host, so the columns' per-pixel loop does not rebuild the
+// BRDF and frame (a cos, a sin and a normalisation) for every pixel.
+struct PackedLightEval {
+  vec4 base_metallic;   // brdf.base_color, brdf.metallic
+  vec4 alphas_f90;      // brdf.alpha_t, brdf.alpha_b, brdf.dielectric_f90, kind
+  vec4 f0;              // brdf.dielectric_f0
+  vec4 frame_t;
+  vec4 frame_b;
+  vec4 frame_n;
+};
+
+VSL_INLINE PackedLightEval pack_light_eval(LightEval e) {
+  PackedLightEval p;
+  p.base_metallic = vec4(e.brdf.base_color, e.brdf.metallic);
+  p.alphas_f90 = vec4(e.brdf.alpha_t, e.brdf.alpha_b, e.brdf.dielectric_f90, float(e.kind));
+  p.f0 = vec4(e.brdf.dielectric_f0, 0.0f);
+  p.frame_t = vec4(e.frame.t, 0.0f);
+  p.frame_b = vec4(e.frame.b, 0.0f);
+  p.frame_n = vec4(e.frame.n, 0.0f);
+  return p;
+}
+
+// Exactly light_eval(L) when p = pack_light_eval(light_eval(L)).
+VSL_INLINE LightEval unpack_light_eval(VslLight L, PackedLightEval p) {
+  LightEval e;
+  e.L = L;
+  e.kind = int(p.alphas_f90.w + 0.5f);
+  e.n = vec3(L.n_kind);
+  e.brdf.base_color = vec3(p.base_metallic);
+  e.brdf.metallic = p.base_metallic.w;
+  e.brdf.alpha_t = p.alphas_f90.x;
+  e.brdf.alpha_b = p.alphas_f90.y;
+  e.brdf.dielectric_f90 = p.alphas_f90.z;
+  e.brdf.dielectric_f0 = vec3(p.f0);
+  e.frame.t = vec3(p.frame_t);
+  e.frame.b = vec3(p.frame_b);
+  e.frame.n = vec3(p.frame_n);
+  return e;
+}
+
 // The light's emission lobe toward unit w_out (away from p): radiance-like
 // factor f_p(w_in, w_out) cos_p for surface lights, and the emission pattern
 // normalised to integrate to 1 for the sources (so Phi times it is the

@@ -120,6 +120,8 @@ VSL_END
 #define ROWS_BIND_PIXELS 11
 #define ROWS_BIND_MATRIX 12
 #define ROWS_BIND_ROW_LIGHTS 13
+// Columns: each light's PackedLightEval (shared/light.h).
+#define SHADE_BIND_LIGHT_EVALS 14
 
 // Methods (specialization constant METHOD): shared/method.h.
 #include "shared/method.h"

@@ -2,6 +2,7 @@
 #include <cstddef>
 
 #include "scene/scene.h"
+#include "shared/light.h"
 #include "shared/types.h"
 
 namespace vsl::shader {
@@ -9,6 +10,7 @@ namespace vsl::shader {
 static_assert(sizeof(GpuMaterial) == 208 && offsetof(GpuMaterial, base_tex) == 80);
 static_assert(sizeof(GpuLight) == 64 && offsetof(GpuLight, shadow) == 48);
 static_assert(sizeof(GpuShadowView) == 16);
+static_assert(sizeof(PackedLightEval) == 96);
 static_assert(sizeof(GbufferPush) == 80 && offsetof(GbufferPush, material) == 64);
 static_assert(sizeof(ShadowPush) == 16);
 static_assert(sizeof(ShadePush) == 64 && offsetof(ShadePush, normal_offset) == 40);

@@ -185,6 +185,13 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
   Buffer col_lights(ctx, std::max<std::size_t>(cols.lights.size(), 1) * sizeof(shader::VslLight),
                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   col_lights.write(cols.lights.data(), cols.lights.size() * sizeof(shader::VslLight));
+  // Per-light work done once, not per pixel (shared/light.h, PackedLightEval).
+  std::vector<shader::PackedLightEval> evals;
+  evals.reserve(cols.lights.size());
+  for (const shader::VslLight& L : cols.lights) evals.push_back(shader::pack_light_eval(shader::light_eval(L)));
+  Buffer col_evals(ctx, std::max<std::size_t>(evals.size(), 1) * sizeof(shader::PackedLightEval),
+                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  col_evals.write(evals.data(), evals.size() * sizeof(shader::PackedLightEval));
   Buffer col_shadows(ctx, std::max<std::size_t>(cols.shadows.size(), 1) * sizeof(GpuLight),
                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   col_shadows.write(cols.shadows.data(), cols.shadows.size() * sizeof(GpuLight));
@@ -204,6 +211,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
   sb.push_back({SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
   sb.push_back({SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
   sb.push_back({SHADE_BIND_SHADOW, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER});
+  sb.push_back({SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
   Kernel shade(ctx, spv_shade_many_comp, sizeof(spv_shade_many_comp), sb, sizeof(shader::ShadePush), &spec);
   {
     DescriptorWriter w = shade.writer();
@@ -213,6 +221,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
         .buffer(SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, col_shadows.handle())
         .sampled_image(SHADE_BIND_SHADOW, shadow.maps().view(), shadow.compare_sampler(),
                        VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)
+        .buffer(SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, col_evals.handle())
         .flush(ctx);
   }
 
