@@ -1,56 +1,18 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "shared/types.h"
-#include "gbuffer_read.glsl"
-#include "many_light.glsl"
-#include "shadow_lookup.glsl"
+#include "columns.glsl"
 
-// Column shading: a batch of virtual lights (VSL or VPL) with their shadow
-// maps, each weighted (MRCS representative weight, 1 for brute force), added
-// to the RGBA32F accumulation image. One invocation per pixel.
+// Column shading as a compute pass: one invocation per pixel, adding into
+// the RGBA32F accumulation image (the full-screen fragment pass,
+// shade_many.frag, is the other form; docs/bench.md compares them).
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = SHADE_BIND_ACCUM, rgba32f) uniform image2D accum;
-layout(std430, binding = SHADE_BIND_LIGHTS) readonly buffer Lights { VslLight lights[]; };
-layout(std430, binding = SHADE_BIND_SHADOW_INFO) readonly buffer Shadows { GpuLight shadows[]; };
-layout(binding = SHADE_BIND_SHADOW) uniform sampler2DArrayShadow shadow_maps;
-layout(std430, binding = SHADE_BIND_LIGHT_EVALS) readonly buffer Evals { PackedLightEval evals[]; };
-
-layout(push_constant) uniform Push { ShadePush pc; };
 
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   if (p.x >= int(pc.width) || p.y >= int(pc.height)) return;
-  vec3 sum = vec3(0.0);
-  if (pc.add_emission != 0u) sum += imageLoad(g_emission, p).rgb;
-  Receiver r;
-  vec3 ng;
-  if (read_receiver(p, pc.camera.xyz, r, ng)) {
-    // Push constants read in a loop are reloaded each time on lavapipe.
-    float res = float(pc.shadow_resolution);
-    uint first = pc.first_light;
-    uint count = pc.light_count;
-    float k_offset = pc.normal_offset;
-    uint seed = pc.seed;
-    float clamp_max = pc.clamp_max;
-    float multiplier = pc.vsl_multiplier;
-    uint pixel = uint(p.y) * pc.width + uint(p.x);
-    for (uint i = 0u; i < count; ++i) {
-      VslLight L = lights[first + i];
-      GpuLight S = shadows[first + i];
-      // Visibility from the light's centre (METHOD.md section 2), first:
-      // one filtered lookup is far cheaper than the integral it can skip.
-      // A light behind the receiver's own surface is shadowed by it: the
-      // point is never offset through its surface (a leak through thin walls).
-      vec3 to_light = light_kind(L) == VL_DIRECTIONAL ? -L.n_kind.xyz : L.p_radius.xyz - r.x;
-      if (dot(ng, to_light) <= 0.0) continue;
-      float vis = shadow_visibility(shadow_maps, S, r.x, ng, res, k_offset);
-      if (vis <= 0.0) continue;
-      uint stream = light_stream(pixel, uint(S.intensity.y), seed);
-      vec3 c = light_contribution(r, unpack_light_eval(L, evals[first + i]), stream, clamp_max, multiplier);
-      sum += (vis * S.intensity.x) * c;
-    }
-  }
-  vec4 acc = imageLoad(accum, p);
-  imageStore(accum, p, acc + vec4(sum * pc.camera.w, pc.add_emission != 0u ? pc.camera.w : 0.0));
+  vec4 add = shade_columns(p);
+  imageStore(accum, p, imageLoad(accum, p) + add);
 }

@@ -30,7 +30,7 @@ vsl_layer(host)
 target_link_libraries(vsl_host PUBLIC vsl_scene PRIVATE embree nanoflann::nanoflann TBB::tbb)
 
 vsl_layer(gpu)
-target_link_libraries(vsl_gpu PUBLIC vsl_core Vulkan::Vulkan)
+target_link_libraries(vsl_gpu PUBLIC vsl_core Vulkan::Vulkan PRIVATE vsl_shaders)
 
 vsl_layer(render)
 target_link_libraries(vsl_render PUBLIC vsl_gpu vsl_host vsl_scene vsl_shaders PRIVATE TBB::tbb meshoptimizer::meshoptimizer)

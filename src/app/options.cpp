@@ -108,6 +108,12 @@ std::array<float, 9> parse_look_at(const std::string& v) {
   return out;
 }
 
+ColumnsPass parse_columns_pass(const std::string& v) {
+  if (v == "compute") return ColumnsPass::Compute;
+  if (v == "raster") return ColumnsPass::Raster;
+  fail("--columns-pass: expected compute or raster, got '", v, "'");
+}
+
 RowsDevice parse_rows_device(const std::string& v) {
   if (v == "host") return RowsDevice::Host;
   if (v == "gpu") return RowsDevice::Gpu;
@@ -135,6 +141,10 @@ std::string usage(const std::string& command) {
         "  --cols C             MRCS columns: representative lights; 0 = all (default 300)\n"
         "  --rows-on host|gpu   MRCS rows by ray-traced visibility on the CPU (default)\n"
         "                       or by a cube shadow map per row on the GPU\n"
+        "  --columns-pass compute|raster\n"
+        "                       column shading as a compute pass or as a full-screen\n"
+        "                       fragment pass per batch, blended (default raster;\n"
+        "                       compute where the device cannot blend RGBA32F)\n"
         "  --radius-k K         VSL radius from the K-th nearest light (default 10)\n"
         "  --radius-scale S     VSL radius = S * that distance (default 2)\n"
         "  --vsl-samples M      multiplier of the VSL sample count (default 1)\n"
@@ -289,6 +299,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--method") r.method = parse_method(value());
     else if (a == "--rows") r.rows = int(parse_int(a, value(), 1, 4096));
     else if (a == "--rows-on") r.rows_device = parse_rows_device(value());
+    else if (a == "--columns-pass") r.columns_pass = parse_columns_pass(value());
     else if (a == "--cols") r.cols = int(parse_int(a, value(), 0, 1 << 24));
     else if (a == "--vsl-samples") r.vsl_samples = parse_float(a, value(), 1e-3, 64.0);
     else if (a == "--vsl-crease") r.vsl_crease = parse_switch(a, value());

@@ -65,6 +65,7 @@ double time_stage(State& st, Context& ctx, const Scene& scene, const RenderSetti
 
 struct ColumnCase {
   std::string name;
+  ColumnsPass pass = RenderSettings{}.columns_pass;
   PlaneMaterial material;
   Method method = Method::Vsl;
   int lights = 16, res = 64, per_batch = 64;
@@ -78,6 +79,7 @@ void add_column_case(Context& ctx, const BenchConfig& cfg, const ColumnCase& c) 
     RenderSettings s = base_settings(c.res);
     s.method = c.method;
     s.vsl_samples = c.multiplier;
+    s.columns_pass = c.pass;
     s.shadow_memory = budget_for(c.per_batch, s.light_shadow_resolution);
     const ShadingWork work = shading_work(plane, lights, c.res, c.res, c.method, c.multiplier);
     const double per = time_stage(st, ctx, plane, s, lights, "columns");
@@ -231,6 +233,16 @@ void register_cases(Context& ctx, const BenchConfig& cfg) {
                "/res:" + std::to_string(c.res);
       add_column_case(ctx, cfg, c);
     }
+  // The two forms of the column pass, on the standard case.
+  for (ColumnsPass pass : {ColumnsPass::Compute, ColumnsPass::Raster}) {
+    ColumnCase c;
+    c.pass = pass;
+    c.lights = quick ? 16 : 64;
+    c.res = quick ? 64 : 128;
+    c.material = glossy;
+    c.name = std::string("columns/glossy/vsl/pass:") + (pass == ColumnsPass::Raster ? "raster" : "compute");
+    add_column_case(ctx, cfg, c);
+  }
   // Small cones take the cone-only branch; sample multipliers; lights per batch.
   for (float radius : quick ? std::vector<float>{0.01f} : std::vector<float>{0.01f, 0.1f, 1.0f}) {
     ColumnCase c;

@@ -97,7 +97,7 @@ PipelineHandle make_graphics_pipeline(Context& ctx, const GraphicsDesc& d) {
 
   VkVertexInputBindingDescription binding{0, d.vertex_stride, VK_VERTEX_INPUT_RATE_VERTEX};
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vi.vertexBindingDescriptionCount = 1;
+  vi.vertexBindingDescriptionCount = d.attributes.empty() ? 0 : 1;
   vi.pVertexBindingDescriptions = &binding;
   vi.vertexAttributeDescriptionCount = uint32_t(d.attributes.size());
   vi.pVertexAttributeDescriptions = d.attributes.data();
@@ -127,7 +127,15 @@ PipelineHandle make_graphics_pipeline(Context& ctx, const GraphicsDesc& d) {
   ds.depthCompareOp = d.depth_compare;
 
   std::vector<VkPipelineColorBlendAttachmentState> blends(d.color_attachments);
-  for (auto& b : blends) b.colorWriteMask = 0xF;
+  for (auto& b : blends) {
+    b.colorWriteMask = 0xF;
+    if (d.additive_blend) {
+      b.blendEnable = VK_TRUE;
+      b.srcColorBlendFactor = b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+      b.srcAlphaBlendFactor = b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+      b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_ADD;
+    }
+  }
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cb.attachmentCount = uint32_t(blends.size());
   cb.pAttachments = blends.data();

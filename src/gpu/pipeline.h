@@ -49,6 +49,7 @@ struct GraphicsDesc {
   float depth_bias_slope = 0.0f;
   float depth_bias_constant = 0.0f;
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;  // GREATER_OR_EQUAL for reversed depth
+  bool additive_blend = false;  // colour attachments: dst += src (ONE, ONE)
 };
 
 PipelineHandle make_graphics_pipeline(Context& ctx, const GraphicsDesc& d);

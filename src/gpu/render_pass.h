@@ -18,6 +18,9 @@ struct RenderPassDesc {
   VkFormat depth = VK_FORMAT_UNDEFINED;   // optional
   VkImageLayout depth_final = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
   bool store_depth = false;
+  // Colours kept (LOAD) in GENERAL layout throughout instead of cleared:
+  // a pass that adds into an accumulation image.
+  bool load_colors = false;
 };
 
 RenderPass make_render_pass(Context& ctx, const RenderPassDesc& d);

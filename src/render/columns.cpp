@@ -1,6 +1,17 @@
 #include "render/columns.h"
 
 #include <algorithm>
+#include <optional>
+
+#include "core/error.h"
+#include "gpu/context.h"
+#include "gpu/fullscreen_pass.h"
+#include "gpu/kernel.h"
+#include "render/accumulate.h"
+#include "render/pass_util.h"
+#include "render/shadow_pass.h"
+#include "shaders/shade_many.comp.h"
+#include "shaders/shade_many.frag.h"
 
 namespace vsl {
 
@@ -25,6 +36,91 @@ GpuLight shadow_entry(const shader::VslLight& L, const Scene& scene, float weigh
   }
   g.intensity = glm::vec4(weight, float(index), 0.0f, 0.0f);
   return g;
+}
+
+Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene, GbufferPass& gbuffer, GpuTimer& timer,
+                    const std::vector<shader::VslLight>& lights, const std::vector<Representative>& reps,
+                    const RenderSettings& s, RenderStats& st) {
+  const uint32_t W = uint32_t(s.width), H = uint32_t(s.height);
+  const uint32_t res = uint32_t(s.light_shadow_resolution);
+  const std::size_t budget = s.shadow_memory;
+  Specialization spec = many_light_specialization(scene, s);
+  // Columns: the representatives, weighted.
+  ColumnSet cols;
+  for (const Representative& r : reps) {
+    cols.lights.push_back(lights[r.light]);
+    cols.shadows.push_back(shadow_entry(lights[r.light], scene, r.weight, r.light));
+  }
+  st.columns = cols.lights.size();
+  std::vector<GpuShadowView> views;
+  std::vector<LightBatch> batches = make_batches(cols.shadows, max_shadow_layers(ctx, int(res), budget), views);
+  uint32_t layers_needed = 6;
+  for (const LightBatch& b : batches) layers_needed = std::max(layers_needed, b.layer_count);
+  st.lights = cols.lights.size();
+  st.shadow_maps = views.size();
+  st.batches = int(batches.size());
+
+  Buffer col_lights(ctx, std::max<std::size_t>(cols.lights.size(), 1) * sizeof(shader::VslLight),
+                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  col_lights.write(cols.lights.data(), cols.lights.size() * sizeof(shader::VslLight));
+  // Per-light work done once, not per pixel (shared/light.h, PackedLightEval).
+  std::vector<shader::PackedLightEval> evals;
+  evals.reserve(cols.lights.size());
+  for (const shader::VslLight& L : cols.lights) evals.push_back(shader::pack_light_eval(shader::light_eval(L)));
+  Buffer col_evals(ctx, std::max<std::size_t>(evals.size(), 1) * sizeof(shader::PackedLightEval),
+                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  col_evals.write(evals.data(), evals.size() * sizeof(shader::PackedLightEval));
+  Buffer col_shadows(ctx, std::max<std::size_t>(cols.shadows.size(), 1) * sizeof(GpuLight),
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  col_shadows.write(cols.shadows.data(), cols.shadows.size() * sizeof(GpuLight));
+  Buffer view_buf(ctx, std::max<std::size_t>(views.size(), 1) * sizeof(GpuShadowView), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                  true);
+  view_buf.write(views.data(), views.size() * sizeof(GpuShadowView));
+  ShadowPass shadow(ctx, gpu_scene, res, layers_needed, col_shadows.handle(), view_buf.handle());
+  if (s.shadow_cull) shadow.cull_with(cols.shadows, views);
+
+  ImageDesc ad;
+  ad.width = W;
+  ad.height = H;
+  ad.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  const bool raster = s.columns_pass == ColumnsPass::Raster && FullscreenPass::supported(ctx);
+  if (raster) ad.usage |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  Image2D accum(ctx, ad);
+  std::vector<Kernel::Binding> sb = gbuffer_bindings();
+  if (!raster) sb.push_back({SHADE_BIND_ACCUM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
+  sb.push_back({SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+  sb.push_back({SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+  sb.push_back({SHADE_BIND_SHADOW, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER});
+  sb.push_back({SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+  std::optional<Kernel> kernel;
+  std::optional<FullscreenPass> fullscreen;
+  if (raster)
+    fullscreen.emplace(ctx, spv_shade_many_frag, sizeof(spv_shade_many_frag), sb, uint32_t(sizeof(shader::ShadePush)),
+                       &spec, accum.view(), W, H);
+  else
+    kernel.emplace(ctx, spv_shade_many_comp, sizeof(spv_shade_many_comp), sb, uint32_t(sizeof(shader::ShadePush)), &spec);
+  {
+    DescriptorWriter w = raster ? fullscreen->writer() : kernel->writer();
+    write_gbuffer(w, gbuffer, gpu_scene.materials());
+    if (!raster) w.storage_image(SHADE_BIND_ACCUM, accum.view());
+    w.buffer(SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, col_lights.handle())
+        .buffer(SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, col_shadows.handle())
+        .sampled_image(SHADE_BIND_SHADOW, shadow.maps().view(), shadow.compare_sampler(),
+                       VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)
+        .buffer(SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, col_evals.handle())
+        .flush(ctx);
+  }
+
+  AccumulateDesc desc;
+  desc.progress_label = "render: columns";
+  desc.shade_stage = "columns";
+  desc.shadow_resolution = res;
+  desc.add_emission = !s.indirect_only;  // emitters seen directly are not indirect light
+  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push) {
+    if (raster) fullscreen->record(cb, &push);
+    else kernel->dispatch(cb, &push, (W + 7) / 8, (H + 7) / 8);
+  };
+  return accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, st, desc);
 }
 
 }  // namespace vsl

@@ -4,10 +4,14 @@
 
 #include <vector>
 
+#include "core/image.h"
 #include "gpu/kernel.h"
+#include "gpu/timer.h"
+#include "host/mrcs.h"
 #include "gpu/resources.h"
 #include "render/gbuffer_pass.h"
 #include "render/lights.h"
+#include "render/scene_gpu.h"
 #include "render/settings.h"
 #include "shared/light.h"
 
@@ -22,5 +26,13 @@ struct ColumnSet {
   std::vector<shader::VslLight> lights;
   std::vector<GpuLight> shadows;
 };
+
+// The columns stage: the representatives' shadow maps batch by batch, each
+// batch shaded over the image (a compute pass or a full-screen fragment
+// pass, RenderSettings::columns_pass) for each --spp sample; returns the
+// image and fills the stats' counts and times.
+Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene, GbufferPass& gbuffer, GpuTimer& timer,
+                    const std::vector<shader::VslLight>& lights, const std::vector<Representative>& reps,
+                    const RenderSettings& s, RenderStats& st);
 
 }  // namespace vsl

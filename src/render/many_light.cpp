@@ -132,8 +132,6 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
   SceneGpu gpu_scene(ctx, scene, s.shadow_simplify);
   GbufferPass gbuffer(ctx, gpu_scene, W, H);
   GpuTimer timer(ctx);
-  const std::size_t budget = s.shadow_memory;
-  Specialization spec = many_light_specialization(scene, s);
 
   Buffer light_buf(ctx, std::max<std::size_t>(N, 1) * sizeof(shader::VslLight), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   light_buf.write(lights.data(), std::size_t(N) * sizeof(shader::VslLight));
@@ -167,73 +165,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     st.host_seconds.emplace_back("clustering", since(t));
   }
 
-  // Columns: the representatives, weighted.
-  ColumnSet cols;
-  for (const Representative& r : reps) {
-    cols.lights.push_back(lights[r.light]);
-    cols.shadows.push_back(shadow_entry(lights[r.light], scene, r.weight, r.light));
-  }
-  st.columns = cols.lights.size();
-  std::vector<GpuShadowView> views;
-  std::vector<LightBatch> batches = make_batches(cols.shadows, max_shadow_layers(ctx, int(res), budget), views);
-  uint32_t layers_needed = 6;
-  for (const LightBatch& b : batches) layers_needed = std::max(layers_needed, b.layer_count);
-  st.lights = cols.lights.size();
-  st.shadow_maps = views.size();
-  st.batches = int(batches.size());
-
-  Buffer col_lights(ctx, std::max<std::size_t>(cols.lights.size(), 1) * sizeof(shader::VslLight),
-                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-  col_lights.write(cols.lights.data(), cols.lights.size() * sizeof(shader::VslLight));
-  // Per-light work done once, not per pixel (shared/light.h, PackedLightEval).
-  std::vector<shader::PackedLightEval> evals;
-  evals.reserve(cols.lights.size());
-  for (const shader::VslLight& L : cols.lights) evals.push_back(shader::pack_light_eval(shader::light_eval(L)));
-  Buffer col_evals(ctx, std::max<std::size_t>(evals.size(), 1) * sizeof(shader::PackedLightEval),
-                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-  col_evals.write(evals.data(), evals.size() * sizeof(shader::PackedLightEval));
-  Buffer col_shadows(ctx, std::max<std::size_t>(cols.shadows.size(), 1) * sizeof(GpuLight),
-                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-  col_shadows.write(cols.shadows.data(), cols.shadows.size() * sizeof(GpuLight));
-  Buffer view_buf(ctx, std::max<std::size_t>(views.size(), 1) * sizeof(GpuShadowView), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                  true);
-  view_buf.write(views.data(), views.size() * sizeof(GpuShadowView));
-  ShadowPass shadow(ctx, gpu_scene, res, layers_needed, col_shadows.handle(), view_buf.handle());
-  if (s.shadow_cull) shadow.cull_with(cols.shadows, views);
-
-  ImageDesc ad;
-  ad.width = W;
-  ad.height = H;
-  ad.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-  Image2D accum(ctx, ad);
-  std::vector<Kernel::Binding> sb = gbuffer_bindings();
-  sb.push_back({SHADE_BIND_ACCUM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
-  sb.push_back({SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
-  sb.push_back({SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
-  sb.push_back({SHADE_BIND_SHADOW, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER});
-  sb.push_back({SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
-  Kernel shade(ctx, spv_shade_many_comp, sizeof(spv_shade_many_comp), sb, sizeof(shader::ShadePush), &spec);
-  {
-    DescriptorWriter w = shade.writer();
-    write_gbuffer(w, gbuffer, gpu_scene.materials());
-    w.storage_image(SHADE_BIND_ACCUM, accum.view())
-        .buffer(SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, col_lights.handle())
-        .buffer(SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, col_shadows.handle())
-        .sampled_image(SHADE_BIND_SHADOW, shadow.maps().view(), shadow.compare_sampler(),
-                       VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)
-        .buffer(SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, col_evals.handle())
-        .flush(ctx);
-  }
-
-  AccumulateDesc desc;
-  desc.progress_label = "render: columns";
-  desc.shade_stage = "columns";
-  desc.shadow_resolution = res;
-  desc.add_emission = !s.indirect_only;  // emitters seen directly are not indirect light
-  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push) {
-    shade.dispatch(cb, &push, (W + 7) / 8, (H + 7) / 8);
-  };
-  result.image = accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, st, desc);
+  result.image = shade_columns(ctx, scene, gpu_scene, gbuffer, timer, lights, reps, s, st);
   if (s.check) {
     st.nonfinite.emplace_back("gbuffer", nonfinite_gbuffer(ctx, gbuffer));
     st.nonfinite.emplace_back("columns", result.image.count_nonfinite());

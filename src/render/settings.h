@@ -15,6 +15,9 @@ const char* method_name(Method m);
 
 // Where the MRCS rows are evaluated (render/rows.h).
 enum class RowsDevice { Host, Gpu };
+// How the columns shade: a compute pass, or a full-screen fragment pass per
+// batch blending into the image (docs/bench.md compares them).
+enum class ColumnsPass { Compute, Raster };
 
 struct RenderSettings {
   Method method = Method::Vsl;
@@ -23,6 +26,9 @@ struct RenderSettings {
   int rows = 300;                // MRCS rows (sampled pixels)
   int cols = 300;                // MRCS columns (representatives); 0 = all lights
   RowsDevice rows_device = RowsDevice::Host;  // docs/bench.md, "MRCS rows"
+  // Raster measured 3-4% faster on lavapipe (docs/bench.md); where a device
+  // cannot blend into RGBA32F the compute pass is used instead.
+  ColumnsPass columns_pass = ColumnsPass::Raster;
   int radius_k = 10;
   float radius_scale = 2.0f;    // measured with MRCS: docs/radius.md
   float vsl_samples = 1.0f;      // multiplier of the VSL sample count

@@ -1,0 +1,53 @@
+// Column shading of one pixel (shade_many.comp and shade_many.frag): a
+// batch of virtual lights (VSL or VPL) with their shadow maps, each
+// weighted (MRCS representative weight, 1 for brute force). Returns what
+// the pixel's accumulation gains: rgb, and its sample weight in alpha.
+#ifndef VSL_COLUMNS_GLSL
+#define VSL_COLUMNS_GLSL
+
+#include "gbuffer_read.glsl"
+#include "many_light.glsl"
+#include "shadow_lookup.glsl"
+
+layout(std430, binding = SHADE_BIND_LIGHTS) readonly buffer Lights { VslLight lights[]; };
+layout(std430, binding = SHADE_BIND_SHADOW_INFO) readonly buffer Shadows { GpuLight shadows[]; };
+layout(binding = SHADE_BIND_SHADOW) uniform sampler2DArrayShadow shadow_maps;
+layout(std430, binding = SHADE_BIND_LIGHT_EVALS) readonly buffer Evals { PackedLightEval evals[]; };
+
+layout(push_constant) uniform Push { ShadePush pc; };
+
+vec4 shade_columns(ivec2 p) {
+  vec3 sum = vec3(0.0);
+  if (pc.add_emission != 0u) sum += imageLoad(g_emission, p).rgb;
+  Receiver r;
+  vec3 ng;
+  if (read_receiver(p, pc.camera.xyz, r, ng)) {
+    // Push constants read in a loop are reloaded each time on lavapipe.
+    float res = float(pc.shadow_resolution);
+    uint first = pc.first_light;
+    uint count = pc.light_count;
+    float k_offset = pc.normal_offset;
+    uint seed = pc.seed;
+    float clamp_max = pc.clamp_max;
+    float multiplier = pc.vsl_multiplier;
+    uint pixel = uint(p.y) * pc.width + uint(p.x);
+    for (uint i = 0u; i < count; ++i) {
+      VslLight L = lights[first + i];
+      GpuLight S = shadows[first + i];
+      // Visibility from the light's centre (METHOD.md section 2), first:
+      // one filtered lookup is far cheaper than the integral it can skip.
+      // A light behind the receiver's own surface is shadowed by it: the
+      // point is never offset through its surface (a leak through thin walls).
+      vec3 to_light = light_kind(L) == VL_DIRECTIONAL ? -L.n_kind.xyz : L.p_radius.xyz - r.x;
+      if (dot(ng, to_light) <= 0.0) continue;
+      float vis = shadow_visibility(shadow_maps, S, r.x, ng, res, k_offset);
+      if (vis <= 0.0) continue;
+      uint stream = light_stream(pixel, uint(S.intensity.y), seed);
+      vec3 c = light_contribution(r, unpack_light_eval(L, evals[first + i]), stream, clamp_max, multiplier);
+      sum += (vis * S.intensity.x) * c;
+    }
+  }
+  return vec4(sum * pc.camera.w, pc.add_emission != 0u ? pc.camera.w : 0.0);
+}
+
+#endif

@@ -1,0 +1,42 @@
+// A fragment shader over a whole image, adding into it: one full-screen
+// triangle per record() in a render pass that loads the RGBA32F target and
+// blends ONE + ONE, with one descriptor set and push constants visible to
+// the fragment stage. The raster twin of Kernel (gpu/kernel.h).
+#pragma once
+
+#include <vector>
+
+#include "gpu/handle.h"
+#include "gpu/kernel.h"
+#include "gpu/pipeline.h"
+
+namespace vsl {
+
+class Context;
+
+class FullscreenPass {
+ public:
+  // target: an RGBA32F image view in GENERAL layout with COLOR_ATTACHMENT usage.
+  FullscreenPass(Context& ctx, const uint32_t* frag_spv, std::size_t frag_bytes,
+                 const std::vector<Kernel::Binding>& bindings, uint32_t push_bytes, Specialization* spec,
+                 VkImageView target, uint32_t width, uint32_t height);
+
+  DescriptorWriter writer() const { return DescriptorWriter(set_); }
+  // Draws, then makes the additions visible to compute, transfer and later passes.
+  void record(VkCommandBuffer cb, const void* push) const;
+
+  // Whether the device can blend into RGBA32F attachments.
+  static bool supported(Context& ctx);
+
+ private:
+  uint32_t push_bytes_, width_, height_;
+  RenderPass pass_;
+  Framebuffer framebuffer_;
+  DescriptorSetLayout set_layout_;
+  PipelineLayout layout_;
+  PipelineHandle pipeline_;
+  DescriptorPool pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+}  // namespace vsl
