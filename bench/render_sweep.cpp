@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
     ContextOptions co;
     co.quiet = true;
     Context ctx(co);
+    Renderer renderer(&ctx, scene);  // the scene's BVH, GPU scene and G-buffer, built once for the sweep
     RenderSettings base;
     base.width = base.height = res;
     base.quiet = true;
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
     rs.cols = 0;
     rs.seed = 1000;
     const auto t0 = std::chrono::steady_clock::now();
-    const RenderResult ref = render_many(ctx, scene, rs);
+    const RenderResult ref = renderer.render(rs);
     std::printf("scene %s at %dx%d on %s; reference: brute-force VSL, %llu lights, %.1f s\n", scene_name.c_str(), res,
                 res, ctx.device_name().c_str(), (unsigned long long)ref_lights,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -111,7 +112,7 @@ int main(int argc, char** argv) {
         r.mrcs_uniform_mix = c.mix;
         r.rows = c.rows;
         r.seed = r.cluster_seed = std::uint64_t(s);
-        const RenderResult out = render_many(ctx, scene, r);
+        const RenderResult out = renderer.render(r);
         err += compare_images(out.image, ref.image, 0.01).relmse / seeds;
         med += median_rel_se(out.image, ref.image) / seeds;
         sec += seconds(out.stats) / seeds;

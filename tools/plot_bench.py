@@ -6,7 +6,7 @@ the shadow-map and row cases.
 
 Usage: tools/plot_bench.py BENCH.json [--out docs/images] [--doc docs/bench.md]
 """
-import argparse, json, os, re, statistics, sys
+import argparse, json, math, os, re, statistics, sys
 
 import matplotlib
 matplotlib.use("Agg")
@@ -83,6 +83,40 @@ def main():
     fig.savefig(png + ".tmp.png", dpi=110)
     os.replace(png + ".tmp.png", png)
 
+    # Scale: shadow-map time per view against triangles, per configuration.
+    scale = {}
+    for n, b in data.items():
+        m = re.fullmatch(r"scale/tableau/triangles:(\d+)/shadows:(\w+)", n)
+        if m:
+            scale.setdefault(m.group(2), []).append((b["triangles"], b["ms_per_view"], b["triangles_per_view"]))
+    scale_rows, scale_png = [], None
+    if scale:
+        fig2, ax = plt.subplots(figsize=(5.6, 4.0))
+        labels = {"all": "every triangle, every view", "culled": "culled per view",
+                  "simplified": "culled + simplified (default)"}
+        for cfg in ("all", "culled", "simplified"):
+            pts = sorted(scale.get(cfg, []))
+            if len(pts) < 2:
+                continue
+            xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+            slope = (math.log(ys[-1]) - math.log(ys[0])) / (math.log(xs[-1]) - math.log(xs[0]))
+            ax.loglog(xs, ys, "o-", label=f"{labels[cfg]} (slope {slope:.2f})")
+            for x, y, t in pts:
+                scale_rows.append(f"| {cfg} | {x:.0f} | {t:.0f} | {y:.3f} |")
+            scale_rows.append(f"| {cfg}: log-log slope | | | {slope:.2f} |")
+        xs = sorted({p[0] for v in scale.values() for p in v})
+        y0 = min(p[1] for p in scale.get("all", scale[next(iter(scale))]) if p[0] == xs[0])
+        ax.loglog(xs, [y0 * x / xs[0] for x in xs], "--", color="gray", label="linear")
+        ax.set_xlabel("scene triangles (tableau, midpoint-split)")
+        ax.set_ylabel("shadow-map ms per view (GPU)")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+        fig2.tight_layout()
+        scale_png = os.path.join(a.out, "bench-scale.png")
+        fig2.savefig(scale_png + ".tmp.png", dpi=110)
+        os.replace(scale_png + ".tmp.png", scale_png)
+    passes = [f"| {n.rsplit(':', 1)[1]} | {b['real_time']:.2f} | {b['ns_per_pair']:.1f} | {b['ratio_to_calibration']:.2f} |"
+              for n, b in sorted(data.items()) if n.startswith("columns/glossy/vsl/pass:")]
     shadow = [f"| {n.split('/', 1)[1]} | {b['real_time']:.2f} | {b['shadow_maps']:.0f} | "
               f"{b['shadow_maps_per_second']:.0f} | {b['ns_per_triangle_view']:.1f} |"
               for n, b in sorted(data.items()) if n.startswith("shadow_maps/")]
@@ -93,7 +127,7 @@ def main():
     rel_png = os.path.relpath(os.path.abspath(png), doc_dir)
     text = f"""# Shader benchmarks: scaling
 
-Made by `bash tools/bench_figures.sh` (`vsl bench --filter '^(calibration|scaling|shadow_maps|rows)/'
+Made by `bash tools/bench_figures.sh` (`vsl bench --filter '^(calibration|scaling|shadow_maps|rows|scale)/|pass:'
 --repetitions 3`, medians; then `tools/plot_bench.py`). Device: {context.get('vsl_device', '?')};
 {context.get('num_cpus', '?')} CPUs. Times are GPU timestamps around the stage (manual time).
 """
@@ -116,6 +150,30 @@ figure below is also given as `ratio_to_calibration` = ns per estimator iteratio
 | case | ms | views | views per second | ns per (triangle, view) |
 |---|---|---|---|---|
 """ + "\n".join(shadow) + "\n"
+    if passes:
+        text += """
+## Column pass: compute or full-screen fragment pass
+
+`columns/glossy/vsl/pass:*` (64 lights, 128x128, glossy plane). The fragment pass is the default
+where the device blends RGBA32F; see the notes below.
+
+| pass | ms | ns per (pixel, light) | ratio to calibration |
+|---|---|---|---|
+""" + "\n".join(passes) + "\n"
+    if scale_rows:
+        rel_scale = os.path.relpath(os.path.abspath(scale_png), doc_dir)
+        text += f"""
+## Scale: shadow maps against triangle count
+
+`scale/tableau/triangles:N/shadows:*`: the tableau midpoint-split to N triangles (`--subdivide N`,
+the same surfaces), 64 representatives' shadow maps at 256x256, each configuration once per
+repetition.
+
+![shadow-map time per view against triangles]({rel_scale})
+
+| configuration | triangles | triangles drawn per view | ms per view |
+|---|---|---|---|
+""" + "\n".join(scale_rows) + "\n"
     if rws:
         text += """
 ## MRCS rows

@@ -42,25 +42,25 @@ std::atomic<bool> g_interrupted{false};
 
 extern "C" void on_interrupt(int) { g_interrupted.store(true); }
 
-PathTraceResult run_path_tracer(const Options& o, const Scene& scene, const Metadata& meta) {
-  const RayScene rays(scene);
+RenderResult run_path_tracer(const Options& o, Renderer& renderer, const Metadata& meta) {
   const RenderSettings& rs = o.render;
-  PathTracerOptions po = path_tracer_options(rs);
-  po.stop = &g_interrupted;
+  PathTraceHooks hooks;
+  hooks.stop = &g_interrupted;
   Progress progress("render: pass", rs.spp, rs.quiet);
-  po.on_progress = [&](int passes, int) { progress.update(passes); };
-  po.on_checkpoint = [&](const Image& img, int passes) {
+  hooks.on_progress = [&](int passes, int) { progress.update(passes); };
+  hooks.on_checkpoint = [&](const Image& img, int passes) {
     Metadata m = meta;
     m.push_back({"vsl:passes", std::to_string(passes)});
     write_exr(o.exr, img, m);
     write_png(o.png, img, o.exposure);
   };
-  PathTraceResult r = path_trace(scene, rays, po);
+  RenderResult r = renderer.render(rs, hooks);
   std::signal(SIGINT, SIG_DFL);
   progress.finish();
+  const int passes = r.stats.path_tracer.passes;
   if (g_interrupted.load() && !rs.quiet)
-    std::fprintf(stderr, "vsl: interrupted after %d passes; writing them\n", r.passes);
-  if (r.passes == 0) fail("interrupted before the first pass finished: nothing to write");
+    std::fprintf(stderr, "vsl: interrupted after %d passes; writing them\n", passes);
+  if (passes == 0) fail("interrupted before the first pass finished: nothing to write");
   return r;
 }
 
@@ -100,15 +100,15 @@ int cmd_render(const Options& o) {
                    {"vsl:device", device},
                    {"vsl:gitRevision", VSL_GIT_REVISION}};
   const auto t1 = Clock::now();
+  Renderer renderer(ctx ? &*ctx : nullptr, scene);
   RenderResult r;
-  PathTraceResult pt;
   if (cpu) {
-    pt = run_path_tracer(o, scene, meta);
-    r.image = std::move(pt.image);
+    r = run_path_tracer(o, renderer, meta);
     if (o.render.check) r.stats.nonfinite.emplace_back("path_trace", r.image.count_nonfinite());
   } else {
-    r = render(*ctx, scene, o.render);
+    r = renderer.render(o.render);
   }
+  const RenderStats::PathTracer& pt = r.stats.path_tracer;
   const double t_render = seconds_since(t1);
   meta.push_back({"vsl:renderSeconds", std::to_string(t_render)});
 

@@ -13,6 +13,7 @@
 #include "host/ray_scene.h"
 #include "render/many_light.h"
 #include "scene/builtin.h"
+#include "scene/subdivide.h"
 
 namespace vsl {
 
@@ -132,6 +133,33 @@ void add_rows_case(Context& ctx, const BenchConfig& cfg, RowsDevice device, int 
     st.counters["lights"] = n_lights;
     st.counters["ns_per_entry"] = per * 1e9 / (double(rows) * n_lights);
   })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(cfg.quick ? 1 : 3);
+}
+
+// Shadow maps against triangle count on one scene: the tableau split to
+// `triangles` (scene/subdivide.h, the same surfaces), 64 representatives'
+// maps at 256^2, in three configurations: every triangle into every view
+// (the first round's renderer), culled per view, culled and simplified
+// (the defaults).
+void add_scale_case(Context& ctx, const BenchConfig& cfg, std::size_t triangles, const char* config) {
+  const std::string name = "scale/tableau/triangles:" + std::to_string(triangles) + "/shadows:" + config;
+  benchmark::RegisterBenchmark(name.c_str(), [&ctx, triangles, config](State& st) {
+    Scene scene = load_scene("tableau");
+    subdivide(scene, triangles);
+    RenderSettings s = base_settings(64);
+    s.lights = 3000;
+    s.rows = 100;
+    s.cols = 64;
+    const std::string c = config;
+    s.shadow_cull = c != "all";
+    if (c != "simplified") s.shadow_simplify = 0.0f;
+    const auto lights = make_virtual_lights(scene, s);
+    RenderStats last;
+    const double per = time_stage(st, ctx, scene, s, lights, "shadow_maps", &last);
+    st.counters["triangles"] = double(scene.triangle_count());
+    st.counters["shadow_maps"] = double(last.shadow_maps);
+    st.counters["ms_per_view"] = last.shadow_maps ? per * 1e3 / double(last.shadow_maps) : 0.0;
+    st.counters["triangles_per_view"] = last.shadow_maps ? double(last.shadow_triangles) / double(last.shadow_maps) : 0.0;
+  })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 }
 
 void add_host_cases(const BenchConfig& cfg) {
@@ -302,6 +330,13 @@ void register_cases(Context& ctx, const BenchConfig& cfg) {
       for (int n : {1000, 10000}) add_rows_case(ctx, cfg, d, n, 100);
       add_rows_case(ctx, cfg, d, 10000, 300);
     }
+  }
+  // Scale: shadow-map cost against triangles (docs/bench.md, "Scale").
+  if (quick) {
+    add_scale_case(ctx, cfg, 20000, "simplified");
+  } else {
+    for (std::size_t n : {3112, 25000, 100000, 400000})
+      for (const char* c : {"all", "culled", "simplified"}) add_scale_case(ctx, cfg, n, c);
   }
   add_host_cases(cfg);
 }

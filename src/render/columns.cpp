@@ -38,7 +38,8 @@ GpuLight shadow_entry(const shader::VslLight& L, const Scene& scene, float weigh
   return g;
 }
 
-Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene, GbufferPass& gbuffer, GpuTimer& timer,
+Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene, GbufferPass& gbuffer,
+                    const Image2D& accum, GpuTimer& timer,
                     const std::vector<shader::VslLight>& lights, const std::vector<Representative>& reps,
                     const RenderSettings& s, RenderStats& st) {
   const uint32_t W = uint32_t(s.width), H = uint32_t(s.height);
@@ -79,13 +80,8 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   ShadowPass shadow(ctx, gpu_scene, res, layers_needed, col_shadows.handle(), view_buf.handle());
   if (s.shadow_cull) shadow.cull_with(cols.shadows, views);
 
-  ImageDesc ad;
-  ad.width = W;
-  ad.height = H;
-  ad.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  // The Renderer's accumulation image has COLOR_ATTACHMENT usage wherever the raster pass is supported.
   const bool raster = s.columns_pass == ColumnsPass::Raster && FullscreenPass::supported(ctx);
-  if (raster) ad.usage |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
-  Image2D accum(ctx, ad);
   std::vector<Kernel::Binding> sb = gbuffer_bindings();
   if (!raster) sb.push_back({SHADE_BIND_ACCUM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
   sb.push_back({SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});

@@ -31,7 +31,8 @@ struct ColumnSet {
 // batch shaded over the image (a compute pass or a full-screen fragment
 // pass, RenderSettings::columns_pass) for each --spp sample; returns the
 // image and fills the stats' counts and times.
-Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene, GbufferPass& gbuffer, GpuTimer& timer,
+Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene, GbufferPass& gbuffer,
+                    const Image2D& accum, GpuTimer& timer,
                     const std::vector<shader::VslLight>& lights, const std::vector<Representative>& reps,
                     const RenderSettings& s, RenderStats& st);
 

@@ -82,13 +82,7 @@ std::vector<shader::VslLight> make_virtual_lights(const RayScene& rays, const Sc
 }
 
 
-RenderResult render(Context& ctx, const Scene& scene, const RenderSettings& s) {
-  RenderResult r = s.method == Method::Direct ? render_direct(ctx, scene, s) : render_many(ctx, scene, s);
-  add_environment_background(r.image, scene, s);
-  return r;
-}
-
-RenderResult render_many(Context& ctx, const Scene& scene, const RenderSettings& s) {
+void check_many_light_limits(Context& ctx, const RenderSettings& s) {
   // Refuse what cannot fit before tracing a single path.
   const VkDeviceSize range = ctx.properties().limits.maxStorageBufferRange;
   if (s.lights * sizeof(shader::VslLight) > range)
@@ -97,21 +91,23 @@ RenderResult render_many(Context& ctx, const Scene& scene, const RenderSettings&
          range / sizeof(shader::VslLight), " lights)");
   const bool brute = s.cols <= 0 || std::uint64_t(s.cols) >= s.lights;
   check_host_memory(s.lights, brute ? 0 : std::uint64_t(s.rows));
-  auto t = Clock::now();
-  const RayScene rays(scene);
-  const double t_bvh = since(t);
-  t = Clock::now();
+}
+
+RenderResult render_many(Context& ctx, const Scene& scene, const RenderSettings& s, const RayScene& rays,
+                         SceneGpu& gpu_scene, GbufferPass& gbuffer, Image2D& accum) {
+  check_many_light_limits(ctx, s);
+  const auto t = Clock::now();
   const std::vector<shader::VslLight> lights = make_virtual_lights(rays, scene, s);
   const double t_lights = since(t);
-  RenderResult r = render_lights(ctx, scene, s, lights, &rays);
-  r.stats.host_seconds.insert(r.stats.host_seconds.begin(), {"bvh", t_bvh});
-  r.stats.host_seconds.insert(r.stats.host_seconds.begin() + 1, {"lights", t_lights});
+  RenderResult r = render_lights(ctx, scene, s, lights, rays, gpu_scene, gbuffer, accum);
+  r.stats.host_seconds.insert(r.stats.host_seconds.begin(), {"lights", t_lights});
   if (s.check) r.stats.nonfinite.insert(r.stats.nonfinite.begin(), {"lights", nonfinite_lights(lights)});
   return r;
 }
 
 RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSettings& s,
-                           const std::vector<shader::VslLight>& lights, const RayScene* rays) {
+                           const std::vector<shader::VslLight>& lights, const RayScene& rays, SceneGpu& gpu_scene,
+                           GbufferPass& gbuffer, Image2D& accum) {
   RenderResult result;
   RenderStats& st = result.stats;
   const uint32_t W = uint32_t(s.width), H = uint32_t(s.height);
@@ -129,8 +125,6 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     fail("--lights ", s.lights, ": ", N, " virtual lights exceed this device's storage-buffer limit of ",
          limits.maxStorageBufferRange / sizeof(shader::VslLight), " lights");
 
-  SceneGpu gpu_scene(ctx, scene, s.shadow_simplify);
-  GbufferPass gbuffer(ctx, gpu_scene, W, H);
   GpuTimer timer(ctx);
 
   Buffer light_buf(ctx, std::max<std::size_t>(N, 1) * sizeof(shader::VslLight), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
@@ -149,9 +143,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
       m = rows_on_gpu(ctx, scene, gpu_scene, gbuffer, timer, light_buf.handle(), N, pix, s, st);
     } else {
       t = Clock::now();
-      std::optional<RayScene> own;
-      if (!rays) rays = &own.emplace(scene);
-      m = rows_on_host(scene, *rays, lights, pix, s);
+      m = rows_on_host(scene, rays, lights, pix, s);
       st.host_seconds.emplace_back("rows", since(t));
     }
     if (s.check) st.nonfinite.emplace_back("rows", nonfinite_matrix(m));
@@ -165,7 +157,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     st.host_seconds.emplace_back("clustering", since(t));
   }
 
-  result.image = shade_columns(ctx, scene, gpu_scene, gbuffer, timer, lights, reps, s, st);
+  result.image = shade_columns(ctx, scene, gpu_scene, gbuffer, accum, timer, lights, reps, s, st);
   if (s.check) {
     st.nonfinite.emplace_back("gbuffer", nonfinite_gbuffer(ctx, gbuffer));
     st.nonfinite.emplace_back("columns", result.image.count_nonfinite());

@@ -1,72 +1,112 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "core/error.h"
-#include "gpu/timer.h"
-#include "scene/camera.h"
+#include "gpu/context.h"
+#include "gpu/fullscreen_pass.h"
+#include "gpu/resources.h"
+#include "host/path_tracer.h"
+#include "host/ray_scene.h"
+#include "render/background.h"
+#include "render/direct.h"
 #include "render/gbuffer_pass.h"
-#include "render/lights.h"
-#include "render/accumulate.h"
-#include "render/check.h"
-#include "render/pass_util.h"
-#include "render/shade_pass.h"
-#include "render/shadow_pass.h"
+#include "render/many_light.h"
+#include "render/path_tracer_settings.h"
+#include "render/scene_gpu.h"
 
 namespace vsl {
 
+Renderer::Renderer(Context* ctx, const Scene& scene) : ctx_(ctx), scene_(scene) {}
 
-RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSettings& s) {
-  RenderResult result;
-  const uint32_t W = uint32_t(s.width), H = uint32_t(s.height);
-  const auto& limits = ctx.properties().limits;
-  if (W > limits.maxImageDimension2D || H > limits.maxImageDimension2D)
-    fail("--res ", W, "x", H, " exceeds this device's limit of ", limits.maxImageDimension2D);
-  if (uint32_t(s.shadow_resolution) > limits.maxImageDimension2D)
-    fail("--shadow-res ", s.shadow_resolution, " exceeds this device's limit of ",
-         limits.maxImageDimension2D);
+Renderer::~Renderer() = default;
 
-  // Lights and their batches: as many views per batch as the memory budget
-  // and the layer limit allow.
-  std::vector<GpuLight> lights = build_direct_lights(scene, s.area_samples, s.env_samples, s.seed);
-  const uint32_t max_layers = max_shadow_layers(ctx, s.shadow_resolution, s.shadow_memory);
-  std::vector<GpuShadowView> views;
-  std::vector<LightBatch> batches = make_batches(lights, max_layers, views);
-  uint32_t layers_needed = 6;
-  for (const LightBatch& b : batches) layers_needed = std::max(layers_needed, b.layer_count);
-  result.stats.lights = lights.size();
-  result.stats.shadow_maps = views.size();
-  result.stats.batches = int(batches.size());
+const RayScene& Renderer::rays() {
+  if (!rays_) rays_ = std::make_unique<RayScene>(scene_);
+  return *rays_;
+}
 
-  SceneGpu gpu_scene(ctx, scene, s.shadow_simplify);
-  Buffer light_buf(ctx, std::max<std::size_t>(lights.size(), 1) * sizeof(GpuLight),
-                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-  light_buf.write(lights.data(), lights.size() * sizeof(GpuLight));
-  Buffer view_buf(ctx, std::max<std::size_t>(views.size(), 1) * sizeof(GpuShadowView),
-                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-  view_buf.write(views.data(), views.size() * sizeof(GpuShadowView));
+Context& Renderer::context(const RenderSettings& s) {
+  if (!ctx_) fail("--method ", method_name(s.method), " needs a Vulkan device");
+  return *ctx_;
+}
 
-  GbufferPass gbuffer(ctx, gpu_scene, W, H);
-  ShadowPass shadow(ctx, gpu_scene, uint32_t(s.shadow_resolution), layers_needed,
-                    light_buf.handle(), view_buf.handle());
-  if (s.shadow_cull) shadow.cull_with(lights, views);
-  ImageDesc ad;
-  ad.width = W;
-  ad.height = H;
-  ad.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-  Image2D accum(ctx, ad);
-  ShadePass shade(ctx, scene, gbuffer, shadow, accum, light_buf.handle(), gpu_scene.materials());
-  GpuTimer timer(ctx);
-
-  AccumulateDesc desc;
-  desc.shadow_resolution = uint32_t(s.shadow_resolution);
-  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push) { shade.record(cb, push); };
-  result.image = accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, result.stats, desc);
-  if (s.check) {
-    result.stats.nonfinite.emplace_back("gbuffer", nonfinite_gbuffer(ctx, gbuffer));
-    result.stats.nonfinite.emplace_back("shading", result.image.count_nonfinite());
+SceneGpu& Renderer::gpu_scene(const RenderSettings& s) {
+  if (!gpu_ || gpu_simplify_ != s.shadow_simplify) {
+    targets_.clear();  // their G-buffers refer to the old GPU scene
+    gpu_ = std::make_unique<SceneGpu>(context(s), scene_, s.shadow_simplify);
+    gpu_simplify_ = s.shadow_simplify;
   }
-  return result;
+  return *gpu_;
+}
+
+Renderer::Target& Renderer::target(const RenderSettings& s) {
+  SceneGpu& g = gpu_scene(s);
+  for (std::size_t i = 0; i < targets_.size(); ++i)
+    if (targets_[i].width == s.width && targets_[i].height == s.height) {
+      std::rotate(targets_.begin(), targets_.begin() + long(i), targets_.begin() + long(i) + 1);
+      return targets_.front();
+    }
+  const auto& limits = ctx_->properties().limits;
+  if (uint32_t(s.width) > limits.maxImageDimension2D || uint32_t(s.height) > limits.maxImageDimension2D)
+    fail("--res ", s.width, "x", s.height, " exceeds this device's limit of ", limits.maxImageDimension2D);
+  Target t;
+  t.width = s.width, t.height = s.height;
+  t.gbuffer = std::make_unique<GbufferPass>(*ctx_, g, uint32_t(s.width), uint32_t(s.height));
+  ImageDesc ad;
+  ad.width = uint32_t(s.width);
+  ad.height = uint32_t(s.height);
+  ad.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  if (FullscreenPass::supported(*ctx_)) ad.usage |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  t.accum = std::make_unique<Image2D>(*ctx_, ad);
+  if (targets_.size() >= 2) targets_.pop_back();
+  targets_.insert(targets_.begin(), std::move(t));
+  return targets_.front();
+}
+
+GbufferPass& Renderer::gbuffer(const RenderSettings& s) { return *target(s).gbuffer; }
+
+Image2D& Renderer::accumulation(const RenderSettings& s) { return *target(s).accum; }
+
+RenderResult Renderer::render(const RenderSettings& s, const PathTraceHooks& hooks) {
+  RenderResult r;
+  if (s.method == Method::Pt) {
+    PathTracerOptions po = path_tracer_options(s);
+    po.on_checkpoint = hooks.on_checkpoint;
+    po.on_progress = hooks.on_progress;
+    po.stop = hooks.stop;
+    PathTraceResult pt = path_trace(scene_, rays(), po);
+    r.image = std::move(pt.image);
+    r.stats.host_seconds.emplace_back("path_trace", pt.seconds);
+    r.stats.path_tracer = {pt.passes, pt.paths, pt.rays, pt.threads, pt.seconds};
+    return r;  // the path tracer sees the environment itself
+  }
+  if (s.method == Method::Direct) {
+    r = render_direct(context(s), scene_, s, gpu_scene(s), gbuffer(s), accumulation(s));
+  } else {
+    check_many_light_limits(context(s), s);
+    const auto t = std::chrono::steady_clock::now();
+    const RayScene& bvh = rays();
+    const double t_bvh = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    r = render_many(*ctx_, scene_, s, bvh, gpu_scene(s), gbuffer(s), accumulation(s));
+    r.stats.host_seconds.insert(r.stats.host_seconds.begin(), {"bvh", t_bvh});
+  }
+  add_environment_background(r.image, scene_, s);
+  return r;
+}
+
+RenderResult Renderer::render_lights(const RenderSettings& s, const std::vector<shader::VslLight>& lights) {
+  return vsl::render_lights(context(s), scene_, s, lights, rays(), gpu_scene(s), gbuffer(s), accumulation(s));
+}
+
+RenderResult render(Context& ctx, const Scene& scene, const RenderSettings& s) {
+  return Renderer(&ctx, scene).render(s);
+}
+
+RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSettings& s,
+                           const std::vector<shader::VslLight>& lights) {
+  return Renderer(&ctx, scene).render_lights(s, lights);
 }
 
 }  // namespace vsl

@@ -81,6 +81,12 @@ struct RenderStats {
   // --check: NaN/Inf values found after each stage, in order (lights, rows,
   // gbuffer, then columns or shading).
   std::vector<std::pair<std::string, std::size_t>> nonfinite;
+  struct PathTracer {  // method pt
+    int passes = 0;
+    std::uint64_t paths = 0, rays = 0;
+    int threads = 0;
+    double seconds = 0.0;
+  } path_tracer;
   void add_time(const std::string& stage, double seconds);
   double time(const std::string& stage) const;
 };

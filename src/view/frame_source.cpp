@@ -4,9 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "host/path_tracer.h"
-#include "render/many_light.h"
-#include "render/path_tracer_settings.h"
+#include "render/renderer.h"
 
 namespace vsl {
 
@@ -14,8 +12,9 @@ FrameSource::FrameSource(Context& ctx, std::function<Scene()> load) : ctx_(ctx),
 
 void FrameSource::reload() {
   Scene s = load_();
-  rays_.reset();
+  renderer_.reset();
   scene_ = std::move(s);
+  renderer_ = std::make_unique<Renderer>(&ctx_, scene_);
 }
 
 void FrameSource::set_camera(const Camera& c) {
@@ -24,18 +23,13 @@ void FrameSource::set_camera(const Camera& c) {
 }
 
 Image FrameSource::render(const RenderSettings& s, RenderStats& stats) {
-  if (s.method != Method::Pt) {
-    RenderResult r = vsl::render(ctx_, scene_, s);
-    stats = std::move(r.stats);
-    return std::move(r.image);
+  RenderSettings frame = s;
+  if (s.method == Method::Pt) {
+    frame.spp = 1;  // one pass per frame: the mean over frames is the refinement
+    frame.time_limit = 0.0, frame.checkpoint = 0;
   }
-  if (!rays_) rays_ = std::make_unique<RayScene>(scene_);
-  PathTracerOptions po = path_tracer_options(s);
-  po.spp = 1;  // one pass per frame: the mean over frames is the refinement
-  po.time_limit = 0.0, po.checkpoint = 0;
-  PathTraceResult r = path_trace(scene_, *rays_, po);
-  stats = RenderStats{};
-  stats.host_seconds.push_back({"path_trace", r.seconds});
+  RenderResult r = renderer_->render(frame);
+  stats = std::move(r.stats);
   return std::move(r.image);
 }
 

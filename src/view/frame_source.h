@@ -1,5 +1,5 @@
-// What the viewer shows: the scene (reloadable), rendered by the same
-// render() as `vsl render` (or the CPU path tracer, one pass per call), and
+// What the viewer shows: the scene (reloadable), rendered by one Renderer
+// per load, as `vsl render` renders (the path tracer one pass per call), and
 // the conversions to the window's 8-bit pixels and to screenshot files.
 #pragma once
 
@@ -11,7 +11,7 @@
 
 #include "core/image.h"
 #include "gpu/context.h"
-#include "host/ray_scene.h"
+#include "render/renderer.h"
 #include "render/settings.h"
 #include "scene/scene.h"
 
@@ -30,7 +30,7 @@ class FrameSource {
   Context& ctx_;
   std::function<Scene()> load_;
   Scene scene_;
-  std::unique_ptr<RayScene> rays_;  // built on the first path-traced frame
+  std::unique_ptr<Renderer> renderer_;  // one per scene load: its BVH, GPU scene and G-buffer persist
 };
 
 // 8-bit sRGB RGBA of the image scaled by 2^exposure.

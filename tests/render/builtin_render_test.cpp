@@ -7,6 +7,7 @@
 #include "render/renderer.h"
 #include "scene/builtin.h"
 #include "support/gpu.h"
+#include "support/render_as.h"
 
 using namespace vsl;
 
@@ -44,7 +45,7 @@ TEST_P(BuiltinRender, CornellBoxReadsRight) {
   s.area_samples = 32;
   s.shadow_resolution = 256;
   s.quiet = true;
-  const RenderResult r = render_direct(*ctx, scene, s);
+  const RenderResult r = test::render_as(*ctx, scene, s, Method::Direct);
   EXPECT_EQ(r.image.count_nonfinite(), 0u);
 
   // Published data (mm, then glTF metres with x and z negated): light centre

@@ -13,6 +13,7 @@
 #include "scene/gltf_loader.h"
 #include "support/compressed_gltf.h"
 #include "support/gpu.h"
+#include "support/render_as.h"
 
 using namespace vsl;
 using test::Encoding;
@@ -145,8 +146,8 @@ TEST_P(Compressed, RendersThePlainFilesImage) {
   rs.width = 96;
   rs.height = 72;
   rs.quiet = true;
-  const Image a = render_direct(*ctx, loaded(Encoding::Plain), rs).image;
-  const Image b = render_direct(*ctx, loaded(GetParam()), rs).image;
+  const Image a = test::render_as(*ctx, loaded(Encoding::Plain), rs, Method::Direct).image;
+  const Image b = test::render_as(*ctx, loaded(GetParam()), rs, Method::Direct).image;
   double diff = 0.0, mean = 0.0;
   for (int y = 0; y < rs.height; ++y)
     for (int x = 0; x < rs.width; ++x)

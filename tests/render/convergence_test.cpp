@@ -33,7 +33,7 @@ TEST(Convergence, VslFurnaceApproachesOne) {
     s.lights = n;
     s.cols = 0;
     s.light_shadow_resolution = 32;
-    const Image img = render_many(*ctx, scene, s).image;
+    const Image img = render(*ctx, scene, s).image;
     EXPECT_EQ(img.count_nonfinite(), 0u);
     err.push_back(std::abs(mean_rgb(img) - 1.0));
     std::printf("furnace, %llu lights: mean %.4f\n", (unsigned long long)n, mean_rgb(img));
@@ -67,7 +67,7 @@ TEST(Convergence, VslErrorAgainstPathTracerFalls) {
     s.cols = 0;
     s.light_shadow_resolution = 64;
     s.indirect_only = true;
-    const Image img = render_many(*ctx, scene, s).image;
+    const Image img = render(*ctx, scene, s).image;
     const Metrics m = compare_images(img, ref, 0.01);
     err.push_back(m.relmse);
     std::printf("cornell-glossy, %llu lights: relMSE %.5f, energy %.4f\n", (unsigned long long)n, m.relmse,

@@ -10,6 +10,7 @@
 #include "render/renderer.h"
 #include "shared/brdf.h"
 #include "support/gpu.h"
+#include "support/render_as.h"
 #include "support/scene_builder.h"
 
 using namespace vsl;
@@ -157,7 +158,7 @@ void check_against_analytic(bool occluder, PunctualLight::Type type = PunctualLi
   s.width = 64;
   s.height = 64;
   s.quiet = true;
-  const RenderResult r = render_direct(*ctx, ps.scene, s);
+  const RenderResult r = test::render_as(*ctx, ps.scene, s, Method::Direct);
   ASSERT_EQ(r.image.count_nonfinite(), 0u);
   const Camera& cam = ps.scene.cameras[0];
   int checked = 0, shadowed = 0;
@@ -216,9 +217,9 @@ TEST(DirectRender, SupersamplingPreservesSmoothRadiance) {
   s.width = 32;
   s.height = 32;
   s.quiet = true;
-  const RenderResult one = render_direct(*ctx, ps.scene, s);
+  const RenderResult one = test::render_as(*ctx, ps.scene, s, Method::Direct);
   s.spp = 8;
-  const RenderResult many = render_direct(*ctx, ps.scene, s);
+  const RenderResult many = test::render_as(*ctx, ps.scene, s, Method::Direct);
   const float a = one.image.at(16, 16)[0], b = many.image.at(16, 16)[0];
   EXPECT_GT(a, 0.0f);
   EXPECT_NEAR(b, a, 0.02f * a);

@@ -14,6 +14,7 @@
 #include "render/renderer.h"
 #include "scene/builtin.h"
 #include "support/gpu.h"
+#include "support/render_as.h"
 #include "support/estimators.h"
 #include "support/image_stats.h"
 
@@ -55,11 +56,11 @@ TEST_P(BounceLitScene, CameraSeesOnlyBouncedLight) {
   s.lights = 3000;
 
   // Direct light only: the spot's cone lands outside the view, so every pixel is black.
-  const RenderResult direct = render_direct(*ctx, scene, s);
+  const RenderResult direct = test::render_as(*ctx, scene, s, Method::Direct);
   EXPECT_EQ(direct.image.count_nonfinite(), 0u);
   EXPECT_EQ(max_rgb(direct.image), 0.0f);
 
-  const RenderResult vsl = render_many(*ctx, scene, s);
+  const RenderResult vsl = render(*ctx, scene, s);
   EXPECT_EQ(vsl.image.count_nonfinite(), 0u);
   const double lit = mean_rgb(vsl.image);
   EXPECT_GT(lit, 0.05) << "the bounce lights the view";
@@ -89,7 +90,7 @@ TEST(FurnaceScene, ReadsOneEverywhere) {
   s.lights = 8000;
   s.cols = 0;
   s.light_shadow_resolution = 32;
-  const Image img = render_many(*ctx, scene, s).image;
+  const Image img = render(*ctx, scene, s).image;
   EXPECT_EQ(img.count_nonfinite(), 0u);
   std::printf("furnace: VSL mean %.4f, path tracer %.4f\n", mean_rgb(img), mean_rgb(pt));
   EXPECT_NEAR(mean_rgb(img), 1.0, 0.05);
