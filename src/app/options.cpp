@@ -210,7 +210,9 @@ std::string usage(const std::string& command) {
         "  --filter REGEX       only the cases whose names match\n"
         "  --repetitions N      repeat each case N times; adds mean/median/stddev\n"
         "  --list               print the case names\n"
-        "  --device NAME|INDEX  Vulkan device\n";
+        "  --device NAME|INDEX  Vulkan device\n"
+        "  --validate           enable the Khronos validation layer\n"
+        "  -h, --help           this help\n";
   if (command == "lights")
     return
         "usage: vsl lights [SCENE] [options]\n"
@@ -224,8 +226,13 @@ std::string usage(const std::string& command) {
         "  --radius-constant F  constant radius F * scene bounding radius instead\n"
         "  --max-depth D        longest light path in scattering events (default 32):\n"
         "                       records up to bounce D - 1\n"
+        "  --env FILE           environment light (as for render), --env-rotate DEG,\n"
+        "  --env-rotate DEG     or --sky R,G,B; a scene with no light gets a white sky\n"
+        "  --sky R,G,B\n"
+        "  --subdivide N        split the non-emissive triangles until the scene has N\n"
         "  --json FILE          write the summary as JSON\n"
-        "  --quiet              no progress on stderr\n";
+        "  --quiet              no progress on stderr\n"
+        "  -h, --help           this help\n";
   if (command == "compare")
     return
         "usage: vsl compare IMAGE REFERENCE [options]\n"
@@ -244,7 +251,7 @@ std::string usage(const std::string& command) {
         "                         (repeatable; NaN counts as above)\n"
         "  -h, --help             this help\n";
   if (command == "devices")
-    return "usage: vsl devices\n  Lists the Vulkan devices and their indices for --device.\n";
+    return "usage: vsl devices\n  Lists the Vulkan devices and their indices for --device.\n\n  --validate           enable the Khronos validation layer\n  -h, --help           this help\n";
   return
       "usage: vsl <command> [options]\n"
       "  vsl renders glossy global illumination with virtual spherical lights.\n"
@@ -259,6 +266,39 @@ std::string usage(const std::string& command) {
       "  help      this help; 'vsl help render' for a command's options\n"
       "  version   print the version\n";
 }
+
+namespace {
+
+// The flags a command takes are the ones its help lists (view takes the
+// render options too): one home per option, and a flag that would be
+// ignored is refused instead.
+bool listed_in(const std::string& text, const std::string& flag) {
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string line = text.substr(at, end - at);
+    at = end + 1;
+    if (line.rfind("  -", 0) != 0) continue;
+    // "  -o FILE", "  -h, --help", "  --rows-on host|gpu": the names before the description.
+    std::size_t p = 2;
+    while (p < line.size() && line[p] == '-') {
+      const std::size_t q = line.find_first_of(" ,", p);
+      if (line.compare(p, q == std::string::npos ? std::string::npos : q - p, flag) == 0) return true;
+      if (q == std::string::npos || line.compare(q, 2, ", ") != 0) break;
+      p = q + 2;
+    }
+  }
+  return false;
+}
+
+bool takes_flag(const std::string& command, const std::string& flag) {
+  const std::string f = flag == "-q" ? "--quiet" : flag == "--output" ? "-o" : flag;
+  if (f == "--help" || f == "-h") return true;
+  if (command == "view" && listed_in(usage("render"), f)) return true;
+  return listed_in(usage(command), f);
+}
+
+}  // namespace
 
 Options parse_options(int argc, const char* const* argv) {
   Options o;
@@ -344,6 +384,9 @@ Options parse_options(int argc, const char* const* argv) {
     }
     else fail("unexpected argument '", a, "'");
   }
+  for (const std::string& flag : o.given)
+    if (!takes_flag(o.command, flag))
+      fail(flag, " does not apply to 'vsl ", o.command, "' (see 'vsl help ", o.command, "')");
   if (!o.env.empty() && o.sky) fail("--env and --sky: choose one environment");
   r.lights = o.lights;
   r.radius_k = o.radius_k;

@@ -277,3 +277,18 @@ TEST_F(Cli, PathTracerPassesTimeLimitCheckpointsAndInterrupt) {
   expect_one_line_error(run_vsl("render --method pt --time-limit 0 -o " + path("x.exr")), "--time-limit");
   expect_one_line_error(run_vsl("render --method pt --checkpoint 0 -o " + path("x.exr")), "--checkpoint");
 }
+
+
+// A flag works where its command's help lists it, and is refused elsewhere
+// (it would otherwise be accepted and silently ignored).
+TEST_F(Cli, FlagsOutsideTheirCommandAreRefused) {
+  const std::pair<const char*, const char*> refused[] = {
+      {"lights cornell --spp 4", "--spp does not apply to 'vsl lights'"},
+      {"render cornell --radius-constant 0.1", "--radius-constant does not apply to 'vsl render'"},
+      {"bench --lights 5", "--lights does not apply to 'vsl bench'"},
+      {"compare a.exr b.exr --seed 3", "--seed does not apply to 'vsl compare'"},
+      {"devices --res 8x8", "--res does not apply to 'vsl devices'"},
+  };
+  for (const auto& [args, needle] : refused) expect_one_line_error(run_vsl(args), needle);
+}
+
