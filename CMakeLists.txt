@@ -48,7 +48,7 @@ include(third_party/version.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(src)
-add_subdirectory(bench)
+add_subdirectory(sweeps)
 if(VSL_FUZZ)
   add_subdirectory(fuzz)
 endif()

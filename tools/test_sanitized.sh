@@ -14,7 +14,7 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
     -DVSL_TEST_VALIDATION=1 > /dev/null
 fi
 start=$(date +%s)
-# The suite needs the tests and the vsl binary only (not the sweeps in bench/).
+# The suite needs the tests and the vsl binary only (not the sweeps in sweeps/).
 cmake --build "$build" -j"$(nproc)" --target vsl_tests vsl > "$build.log" 2>&1 || { tail -40 "$build.log"; exit 1; }
 echo "sanitized build: $(( $(date +%s) - start )) s"
 
