@@ -1,9 +1,11 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared/config.h"
 // The calibration kernel of `vsl bench`: per sample, 36 vec4 FMAs (288 FLOP,
 // about the VSL estimator's arithmetic per sample) and one 2x2 compare
 // gather from a D32 array, like the shading loop's shadow lookup. Its time
 // per (invocation, sample) is the machine's own unit for shading figures.
-layout(local_size_x = 64) in;
+layout(local_size_x = CONFIG_ITEM_GROUP) in;
 
 layout(binding = 0) uniform sampler2DArrayShadow maps;
 layout(std430, binding = 1) writeonly buffer Out { float result[]; };

@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#include "shared/config.h"
 #include "shared/types.h"
 #include "gbuffer_read.glsl"
 #include "many_light.glsl"
@@ -10,7 +11,7 @@
 // batch's rows of the reduced matrix, row-major (batch row i, light j at
 // i * N + j): the matrix is read back batch by batch, so it never needs
 // more than one storage buffer's range.
-layout(local_size_x = 64) in;
+layout(local_size_x = CONFIG_ITEM_GROUP) in;
 
 layout(std430, binding = SHADE_BIND_LIGHTS) readonly buffer Lights { VslLight lights[]; };
 layout(binding = SHADE_BIND_SHADOW) uniform sampler2DArrayShadow shadow_maps;
@@ -46,7 +47,7 @@ void main() {
       n_off = -L.n_kind.xyz;
     } else if (kind == VL_SURFACE || kind == VL_AREA) {
       n_off = L.n_kind.xyz;
-      q += n_off * (1e-5 * pc.scene.w);
+      q += n_off * (CONFIG_LIGHT_LIFT * pc.scene.w);
     } else {
       n_off = normalize(row.position.xyz - q);
     }

@@ -1,11 +1,12 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#include "shared/config.h"
 #include "shared/shadow.h"
 #include "shared/types.h"
 
 // MRCS rows, step 1: a cube shadow map centre at each sampled pixel's
 // surface point, lifted off the surface along its geometric normal.
-layout(local_size_x = 64) in;
+layout(local_size_x = CONFIG_ITEM_GROUP) in;
 
 layout(binding = GBUF_POSITION, rgba32f) readonly uniform image2D g_position;
 layout(binding = GBUF_GEOMETRIC, rgba32f) readonly uniform image2D g_geometric;
@@ -22,7 +23,7 @@ void main() {
   vec3 ng = imageLoad(g_geometric, px).xyz;
   GpuLight L;
   // Empty pixels keep a harmless map at the scene centre (their row is 0).
-  vec3 c = pos.w > 0.5 ? pos.xyz + ng * (1e-5 * pc.scene.w) : pc.scene.xyz;
+  vec3 c = pos.w > 0.5 ? pos.xyz + ng * (CONFIG_LIGHT_LIFT * pc.scene.w) : pc.scene.xyz;
   float far_z = 1.01 * (length(c - pc.scene.xyz) + pc.scene.w) + 1e-6;
   L.position = vec4(c, float(LIGHT_POINT));
   L.axis = vec4(0.0);

@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#include "shared/config.h"
 #include "shared/types.h"
 #include "gbuffer_read.glsl"
 #include "shadow_lookup.glsl"
@@ -7,7 +8,7 @@
 // Direct lighting from a batch of shadow-mapped lights, accumulated into the
 // RGBA32F image. One invocation per pixel; the light loop stays inside the
 // shader (LIMITS.md: cheaper than one blended pass per light).
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = CONFIG_PIXEL_GROUP, local_size_y = CONFIG_PIXEL_GROUP) in;
 
 layout(binding = SHADE_BIND_ACCUM, rgba32f) uniform image2D accum;
 layout(std430, binding = SHADE_BIND_LIGHTS) readonly buffer Lights { GpuLight lights[]; };

@@ -9,6 +9,7 @@
 #define VSL_SHARED_BRDF_H
 
 #include "shared/basis.h"
+#include "shared/config.h"
 #include "shared/lang.h"
 
 VSL_BEGIN
@@ -37,9 +38,6 @@ VSL_INLINE float schlick_weight(float c) {
   return m2 * m2 * m;
 }
 
-// Below this alpha the GGX lobe is narrower than float32 can evaluate
-// stably (METHOD.md section 9); such surfaces are treated as this sharp.
-#define VSL_MIN_ALPHA 1e-4
 
 VSL_INLINE BrdfParams make_brdf_params(vec3 base_color, float metallic, float roughness,
                                        float anisotropy, float ior, float specular,

@@ -7,19 +7,12 @@
 #define VSL_SHARED_SHADOW_H
 
 #include "shared/basis.h"
+#include "shared/config.h"
 #include "shared/lang.h"
 #include "shared/types.h"
 
 VSL_BEGIN
 
-// Depth is reversed (1 at the near plane, toward 0 far away) with no far
-// plane: a 90-degree face maps z in [near, inf) to depth = near / z, whose
-// float32 precision is relative (~6e-8 of z at every distance). So the near
-// plane can sit at 1e-6 of the scene's size and nothing next to a light (an
-// occluder a few millimetres from it, a thin shelf it lies on) is clipped.
-// The compare is "lit when the point's depth >= the map's" (GREATER_OR_EQUAL),
-// the clear value 0, and the raster bias negative (away from the light).
-#define SHADOW_NEAR_FRACTION 1e-6
 
 VSL_INLINE float axis_component(vec3 v, int axis) {
   return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);

@@ -6,25 +6,12 @@
 #ifndef VSL_SHARED_VSL_H
 #define VSL_SHARED_VSL_H
 
+#include "shared/config.h"
 #include "shared/random.h"
 #include "shared/vpl.h"
 
 VSL_BEGIN
 
-// Below this sin^2(a) (d/r above ~1e3) the cone is so small that F is
-// constant over it to far better than float noise: the integral is
-// F(w_c) * Omega, evaluated exactly instead of sampled.
-#define VSL_FAR_SIN2 1e-6
-// The facing early-out's margin, as a fraction of the centre's distance
-// (about 0.06 degrees of the receiver's and the light's horizons).
-#define VSL_FACING_MARGIN 1e-3
-// Hard cap on iterations per (point, light): bounds the shader's loop.
-#define VSL_MAX_SAMPLES 64
-// When the cone is this much narrower than both lobes, F is nearly constant
-// over it: uniform cone samples alone have almost no variance, while the
-// two BRDF strategies would land in the cone a fraction ~ this of the time.
-// Only the cone strategy runs then (still unbiased, 3x cheaper).
-#define VSL_CONE_ONLY 0.05
 
 // The cone from x toward the light's sphere: axis, sin^2(a). Inside the
 // sphere (d <= r) it is the hemisphere about the axis (sin^2 = 1), which keeps

@@ -1,4 +1,5 @@
 #include "bench/calibration.h"
+#include "shared/config.h"
 
 #include "gpu/check.h"
 #include "gpu/kernel.h"
@@ -47,7 +48,7 @@ Calibration run_calibration(Context& ctx, uint32_t invocations, uint32_t samples
                VK_ACCESS_SHADER_READ_BIT);
     timer.reset(cb);
     timer.begin(cb, "calibration");
-    k.dispatch(cb, &push, (invocations + 63) / 64);
+    k.dispatch(cb, &push, (invocations + CONFIG_ITEM_GROUP - 1) / CONFIG_ITEM_GROUP);
     timer.end(cb);
   });
   Calibration c;

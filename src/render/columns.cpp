@@ -1,4 +1,5 @@
 #include "render/columns.h"
+#include "shared/config.h"
 
 #include <algorithm>
 #include <optional>
@@ -29,7 +30,7 @@ GpuLight shadow_entry(const shader::VslLight& L, const Scene& scene, float weigh
     // the light lives on, so the surface does not shadow its own light.
     // They emit into the hemisphere about n: a hemicube (5 views) suffices.
     const bool hemi = kind == VL_SURFACE || kind == VL_AREA;
-    if (hemi) p += glm::vec3(L.n_kind) * (1e-5f * R);
+    if (hemi) p += glm::vec3(L.n_kind) * (float(CONFIG_LIGHT_LIFT) * R);
     g.position = glm::vec4(p, float(hemi ? LIGHT_HEMI : LIGHT_POINT));
     g.axis = glm::vec4(glm::vec3(L.n_kind), 0.0f);
     cube_range(scene, p, g);
@@ -114,7 +115,7 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   desc.add_emission = !s.indirect_only;  // emitters seen directly are not indirect light
   desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push) {
     if (raster) fullscreen->record(cb, &push);
-    else kernel->dispatch(cb, &push, (W + 7) / 8, (H + 7) / 8);
+    else kernel->dispatch(cb, &push, (W + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP, (H + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);
   };
   return accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, st, desc);
 }

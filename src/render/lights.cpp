@@ -1,4 +1,5 @@
 #include "render/lights.h"
+#include "shared/config.h"
 
 #include <algorithm>
 #include <cmath>
@@ -76,7 +77,7 @@ std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, 
   if (!(total > 0.0)) return out;
 
   Pcg32 rng(seed, 0xa4ea);
-  const float offset = 1e-5f * std::max(scene.bounds.radius(), 1e-6f);
+  const float offset = float(CONFIG_LIGHT_LIFT) * std::max(scene.bounds.radius(), 1e-6f);
   for (int s = 0; s < area_samples; ++s) {
     const double u = (s + rng.uniform()) / area_samples * total;
     std::size_t t = std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin() - 1;

@@ -1,4 +1,5 @@
 #include "render/rows.h"
+#include "shared/config.h"
 
 #include <algorithm>
 
@@ -99,7 +100,7 @@ ReducedMatrix rows_on_gpu(Context& ctx, const Scene& scene, const SceneGpu& gpu_
         timer.begin(cb, "gbuffer");
         gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, pixel_jitter(0, uint32_t(s.spp), s.seed)));
         timer.end(cb);
-        setup.dispatch(cb, &rp, (R + 63) / 64);
+        setup.dispatch(cb, &rp, (R + CONFIG_ITEM_GROUP - 1) / CONFIG_ITEM_GROUP);
         memory_barrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                        VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                        VK_ACCESS_SHADER_READ_BIT);
@@ -108,7 +109,7 @@ ReducedMatrix rows_on_gpu(Context& ctx, const Scene& scene, const SceneGpu& gpu_
       const uint32_t n_rows = std::min(batch_rows, R - rp.first_row);
       timer.begin(cb, "rows");
       row_shadow.record(cb, rp.first_row * 6, n_rows * 6);
-      eval.dispatch(cb, &rp, (N + 63) / 64, n_rows);
+      eval.dispatch(cb, &rp, (N + CONFIG_ITEM_GROUP - 1) / CONFIG_ITEM_GROUP, n_rows);
       timer.end(cb);
       // The next batch's shadow pass overwrites the maps this one read.
       memory_barrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_HOST_BIT,

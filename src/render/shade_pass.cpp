@@ -1,4 +1,5 @@
 #include "render/shade_pass.h"
+#include "shared/config.h"
 
 #include "gpu/context.h"
 #include "gpu/pipeline.h"
@@ -43,7 +44,8 @@ void ShadePass::record(VkCommandBuffer cb, const shader::ShadePush& push) {
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
   vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-  vkCmdDispatch(cb, (push.width + 7) / 8, (push.height + 7) / 8, 1);
+  vkCmdDispatch(cb, (push.width + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP,
+                (push.height + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP, 1);
 }
 
 }  // namespace vsl

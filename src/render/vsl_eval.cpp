@@ -1,4 +1,5 @@
 #include "render/vsl_eval.h"
+#include "shared/config.h"
 
 #include <cstdint>
 
@@ -36,7 +37,7 @@ std::vector<glm::vec3> evaluate_on_gpu(Context& ctx, const std::vector<shader::E
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipe);
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pl, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cb, pl, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(count), &count);
-    vkCmdDispatch(cb, (count + 63) / 64, 1, 1);
+    vkCmdDispatch(cb, (count + CONFIG_ITEM_GROUP - 1) / CONFIG_ITEM_GROUP, 1, 1);
     VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
     b.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
