@@ -10,7 +10,9 @@
 #include "render/accumulate.h"
 #include "render/check.h"
 #include "render/pass_util.h"
-#include "render/shade_pass.h"
+#include "gpu/kernel.h"
+#include "shaders/shade_direct.comp.h"
+#include "shared/config.h"
 #include "render/shadow_pass.h"
 
 namespace vsl {
@@ -48,12 +50,30 @@ RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSetting
   ShadowPass shadow(ctx, gpu_scene, uint32_t(s.shadow_resolution), layers_needed,
                     light_buf.handle(), view_buf.handle());
   if (s.shadow_cull) shadow.cull_with(lights, views);
-  ShadePass shade(ctx, scene, gbuffer, shadow, accum, light_buf.handle(), gpu_scene.materials());
+  std::vector<Kernel::Binding> bindings = gbuffer_bindings();
+  bindings.push_back({SHADE_BIND_ACCUM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
+  bindings.push_back({SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+  bindings.push_back({SHADE_BIND_SHADOW, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER});
+  Specialization spec;
+  spec.add(/* HAS_ANISOTROPY = */ scene.any_anisotropy() ? 1u : 0u);
+  Kernel shade(ctx, spv_shade_direct_comp, sizeof(spv_shade_direct_comp), bindings, sizeof(shader::ShadePush), &spec);
+  {
+    DescriptorWriter w = shade.writer();
+    write_gbuffer(w, gbuffer, gpu_scene.materials());
+    w.storage_image(SHADE_BIND_ACCUM, accum.view())
+        .buffer(SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, light_buf.handle())
+        .sampled_image(SHADE_BIND_SHADOW, shadow.maps().view(), shadow.compare_sampler(),
+                       VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)
+        .flush(ctx);
+  }
   GpuTimer timer(ctx);
 
   AccumulateDesc desc;
   desc.shadow_resolution = uint32_t(s.shadow_resolution);
-  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push) { shade.record(cb, push); };
+  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push) {
+    shade.dispatch(cb, &push, (push.width + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP,
+                   (push.height + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);
+  };
   result.image = accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, result.stats, desc);
   if (s.check) {
     result.stats.nonfinite.emplace_back("gbuffer", nonfinite_gbuffer(ctx, gbuffer));
