@@ -100,7 +100,8 @@ int main(int argc, char** argv) {
                               {2500, 300, 1.0f},         {40000, 300, 1.0f},        {10000, 300, 0.5f},
                               {10000, 300, 2.0f},        {10000, 300, 1.0f, 0.0f},  {10000, 300, 1.0f, 0.01f},
                               {10000, 300, 1.0f, 0.2f},  {10000, 300, 1.0f, 0.05f, 100},
-                              {10000, 300, 1.0f, 0.05f, 1000}};
+                              {10000, 300, 1.0f, 0.05f, 1000}, {10000, 300, 1.0f, 0.05f, 3000},
+                              {10000, 1000, 1.0f, 0.05f, 1000}, {10000, 300, 0.25f}};
     std::printf("  lights  rows  cols  vsl-samples   mix    relMSE   median-relSE   seconds   relMSE*seconds\n");
     for (const Config& c : configs) {
       double err = 0.0, sec = 0.0, med = 0.0;
