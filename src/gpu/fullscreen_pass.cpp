@@ -49,15 +49,7 @@ FullscreenPass::FullscreenPass(Context& ctx, const uint32_t* frag_spv, std::size
 }
 
 void FullscreenPass::record(VkCommandBuffer cb, const void* push) const {
-  VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  bi.renderPass = pass_;
-  bi.framebuffer = framebuffer_;
-  bi.renderArea = {{0, 0}, {width_, height_}};
-  vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
-  VkViewport vp{0.0f, 0.0f, float(width_), float(height_), 0.0f, 1.0f};
-  VkRect2D sc{{0, 0}, {width_, height_}};
-  vkCmdSetViewport(cb, 0, 1, &vp);
-  vkCmdSetScissor(cb, 0, 1, &sc);
+  begin_pass(cb, pass_, framebuffer_, width_, height_);
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
   if (push_bytes_) vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_bytes_, push);

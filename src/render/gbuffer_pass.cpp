@@ -70,19 +70,9 @@ GbufferPass::GbufferPass(Context& ctx, const SceneGpu& scene, uint32_t width, ui
 }
 
 void GbufferPass::record(VkCommandBuffer cb, const glm::mat4& view_proj) {
-  std::array<VkClearValue, GBUF_COUNT + 1> clears{};
+  std::vector<VkClearValue> clears(GBUF_COUNT + 1);
   clears[GBUF_COUNT].depthStencil = {1.0f, 0};
-  VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  bi.renderPass = pass_;
-  bi.framebuffer = framebuffer_;
-  bi.renderArea = {{0, 0}, {width_, height_}};
-  bi.clearValueCount = uint32_t(clears.size());
-  bi.pClearValues = clears.data();
-  vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
-  VkViewport vp{0.0f, 0.0f, float(width_), float(height_), 0.0f, 1.0f};
-  VkRect2D sc{{0, 0}, {width_, height_}};
-  vkCmdSetViewport(cb, 0, 1, &vp);
-  vkCmdSetScissor(cb, 0, 1, &sc);
+  begin_pass(cb, pass_, framebuffer_, width_, height_, clears);
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   VkDeviceSize offset = 0;
   VkBuffer vb = scene_->vertices();

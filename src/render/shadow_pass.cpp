@@ -100,17 +100,7 @@ struct Run {
 void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count) {
   VkClearValue clear{};
   clear.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
-  VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  bi.renderPass = pass_;
-  bi.framebuffer = framebuffer_;
-  bi.renderArea = {{0, 0}, {resolution_, resolution_}};
-  bi.clearValueCount = 1;
-  bi.pClearValues = &clear;
-  vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
-  VkViewport vp{0.0f, 0.0f, float(resolution_), float(resolution_), 0.0f, 1.0f};
-  VkRect2D sc{{0, 0}, {resolution_, resolution_}};
-  vkCmdSetViewport(cb, 0, 1, &vp);
-  vkCmdSetScissor(cb, 0, 1, &sc);
+  begin_pass(cb, pass_, framebuffer_, resolution_, resolution_, {clear});
   const Scene& scene = scene_->scene();
   const std::vector<Primitive>& prims = scene_->shadow_primitives();
   triangles_drawn_ = 0;
