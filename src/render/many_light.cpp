@@ -127,9 +127,6 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
 
   GpuTimer timer(ctx);
 
-  Buffer light_buf(ctx, std::max<std::size_t>(N, 1) * sizeof(shader::VslLight), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-  light_buf.write(lights.data(), std::size_t(N) * sizeof(shader::VslLight));
-
   // Which lights become columns, and with what weight.
   std::vector<Representative> reps;
   const bool brute = s.cols <= 0 || uint32_t(s.cols) >= N;
@@ -140,6 +137,9 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     st.rows = pix.size();
     ReducedMatrix m;
     if (s.rows_device == RowsDevice::Gpu) {
+      Buffer light_buf(ctx, std::max<std::size_t>(N, 1) * sizeof(shader::VslLight), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                       true);
+      light_buf.write(lights.data(), std::size_t(N) * sizeof(shader::VslLight));
       m = rows_on_gpu(ctx, scene, gpu_scene, gbuffer, timer, light_buf.handle(), N, pix, s, st);
     } else {
       t = Clock::now();
