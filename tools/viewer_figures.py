@@ -35,7 +35,14 @@ def main():
                     for _ in range(a.runs)]
         conv = view(a.vsl, ["--frames", str(a.frames), "--window-shot", a.image], stats)
     points = conv["convergence"]
-    reached = next((p for p in points if 0 <= p["relative_error"] <= a.threshold), None)
+    # Converged: from the first batch after which the estimate stays within the
+    # threshold (an early estimate from a few batches can dip under it and rise again).
+    valid = [p for p in points if p["relative_error"] >= 0]
+    reached = None
+    for i, p in enumerate(valid):
+        if all(q["relative_error"] <= a.threshold for q in valid[i:]):
+            reached = p
+            break
     rows = "\n".join(f"| {p['batches']} | {p['seconds']:.1f} | {100 * p['relative_error']:.2f} |"
                      for p in points if p["relative_error"] >= 0)
     conv_text = (f"{reached['seconds']:.0f} s ({reached['batches']} batches)" if reached
@@ -52,7 +59,7 @@ resolution, 1,000 lights, 16 rows, 8 columns).
 |---|---|
 | preview frame while orbiting, median of {a.runs} runs (goal: at most 100 ms) | {1e3 * statistics.median(previews):.0f} ms |
 | one refinement batch, median | {conv['median_batch_seconds']:.2f} s |
-| time to a converged view (estimated relative error at most {100 * a.threshold:.0f} %) | {conv_text} |
+| time to a converged view (estimated relative error at most {100 * a.threshold:.0f} % from then on) | {conv_text} |
 
 The estimate is the median over pixels of each pixel's standard error of the mean, relative to
 the mean (the panel shows it from the fourth batch on). MRCS noise is heavy-tailed, so it falls

@@ -1,6 +1,9 @@
 #include "gpu/fullscreen_pass.h"
 
+#include <cstdint>
 #include <map>
+#include <sstream>
+#include <string>
 
 #include "gpu/context.h"
 #include "gpu/render_pass.h"
@@ -18,41 +21,52 @@ FullscreenPass::FullscreenPass(Context& ctx, const uint32_t* frag_spv, std::size
                                const std::vector<Kernel::Binding>& bindings, uint32_t push_bytes, Specialization* spec,
                                VkImageView target, uint32_t width, uint32_t height)
     : push_bytes_(push_bytes), width_(width), height_(height) {
-  RenderPassDesc rd;
-  rd.colors = {VK_FORMAT_R32G32B32A32_SFLOAT};
-  rd.load_colors = true;
-  pass_ = make_render_pass(ctx, rd);
-  framebuffer_ = make_framebuffer(ctx, pass_, {target}, width, height, 1);
   std::vector<VkDescriptorSetLayoutBinding> b;
   std::map<VkDescriptorType, uint32_t> counts;
+  std::ostringstream key;
+  key << "fullscreen " << reinterpret_cast<std::uintptr_t>(frag_spv) << " " << frag_bytes << " push " << push_bytes
+      << " spec";
+  if (spec)
+    for (uint32_t v : spec->values) key << " " << v;
+  key << " bindings";
   for (const Kernel::Binding& x : bindings) {
     b.push_back({x.binding, x.type, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
     counts[x.type]++;
+    key << " " << x.binding << ":" << int(x.type);
   }
-  set_layout_ = make_set_layout(ctx, b);
-  layout_ = make_pipeline_layout(ctx, {set_layout_}, push_bytes, VK_SHADER_STAGE_FRAGMENT_BIT);
-  ShaderModule vert = make_shader(ctx, spv_fullscreen_vert, sizeof(spv_fullscreen_vert));
-  ShaderModule frag = make_shader(ctx, frag_spv, frag_bytes);
-  GraphicsDesc gd;
-  gd.vert = vert;
-  gd.frag = frag;
-  gd.frag_spec = spec;
-  gd.layout = layout_;
-  gd.render_pass = pass_;
-  gd.color_attachments = 1;
-  gd.additive_blend = true;
-  pipeline_ = make_graphics_pipeline(ctx, gd);
+  compiled_ = std::static_pointer_cast<Compiled>(ctx.cached(key.str(), [&]() -> std::shared_ptr<void> {
+    auto c = std::make_shared<Compiled>();
+    RenderPassDesc rd;
+    rd.colors = {VK_FORMAT_R32G32B32A32_SFLOAT};
+    rd.load_colors = true;
+    c->pass = make_render_pass(ctx, rd);
+    c->set_layout = make_set_layout(ctx, b);
+    c->layout = make_pipeline_layout(ctx, {c->set_layout}, push_bytes, VK_SHADER_STAGE_FRAGMENT_BIT);
+    ShaderModule vert = make_shader(ctx, spv_fullscreen_vert, sizeof(spv_fullscreen_vert));
+    ShaderModule frag = make_shader(ctx, frag_spv, frag_bytes);
+    GraphicsDesc gd;
+    gd.vert = vert;
+    gd.frag = frag;
+    gd.frag_spec = spec;
+    gd.layout = c->layout;
+    gd.render_pass = c->pass;
+    gd.color_attachments = 1;
+    gd.additive_blend = true;
+    c->pipeline = make_graphics_pipeline(ctx, gd);
+    return c;
+  }));
+  framebuffer_ = make_framebuffer(ctx, compiled_->pass, {target}, width, height, 1);
   std::vector<VkDescriptorPoolSize> sizes;
   for (const auto& [type, n] : counts) sizes.push_back({type, n});
   pool_ = make_descriptor_pool(ctx, sizes, 1);
-  set_ = allocate_set(ctx, pool_, set_layout_);
+  set_ = allocate_set(ctx, pool_, compiled_->set_layout);
 }
 
 void FullscreenPass::record(VkCommandBuffer cb, const void* push) const {
-  begin_pass(cb, pass_, framebuffer_, width_, height_);
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
-  if (push_bytes_) vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_bytes_, push);
+  begin_pass(cb, compiled_->pass, framebuffer_, width_, height_);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, compiled_->pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, compiled_->layout, 0, 1, &set_, 0, nullptr);
+  if (push_bytes_) vkCmdPushConstants(cb, compiled_->layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_bytes_, push);
   vkCmdDraw(cb, 3, 1, 0, 0);
   vkCmdEndRenderPass(cb);
   VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};

@@ -4,6 +4,7 @@
 // the fragment stage. The raster twin of Kernel (gpu/kernel.h).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "gpu/handle.h"
@@ -29,12 +30,18 @@ class FullscreenPass {
   static bool supported(Context& ctx);
 
  private:
+  // The render pass, layouts and pipeline, shared through Context::cached by
+  // shader, constants and bindings (lavapipe compiles a pipeline in tens to
+  // hundreds of milliseconds; the viewer renders every frame anew).
+  struct Compiled {
+    RenderPass pass;
+    DescriptorSetLayout set_layout;
+    PipelineLayout layout;
+    PipelineHandle pipeline;
+  };
   uint32_t push_bytes_, width_, height_;
-  RenderPass pass_;
+  std::shared_ptr<Compiled> compiled_;
   Framebuffer framebuffer_;
-  DescriptorSetLayout set_layout_;
-  PipelineLayout layout_;
-  PipelineHandle pipeline_;
   DescriptorPool pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
