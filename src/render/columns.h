@@ -1,5 +1,6 @@
 // Column shading: the chosen lights' shadow maps in batches, and their
-// weighted contributions (shaders/shade_many.comp) added to the image.
+// weighted contributions (shaders/columns.glsl, as a fragment or a compute
+// pass) added to the image.
 #pragma once
 
 #include <vector>

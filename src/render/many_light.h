@@ -1,7 +1,8 @@
-// The many-light frame (METHOD.md sections 2, 3, 5, 7): virtual lights from
-// the host, MRCS rows on the GPU (cube maps at sampled pixels, the reduced
-// matrix), clustering on the host, then the representatives' shadow maps and
-// column shading with VSLs or the VPL baselines.
+// The many-light frame (METHOD.md sections 2, 3, 5, 7), the orchestration of
+// its stages: virtual lights traced and sized on the host, MRCS rows (the
+// reduced matrix; render/rows.h, on the host by default), clustering on the
+// host, then the representatives' shadow maps and column shading with VSLs
+// or the VPL baselines (render/columns.h).
 #pragma once
 
 #include <vector>

@@ -1,8 +1,11 @@
-// Shadow maps for a batch of lights: every view (cube face or orthographic
-// map) of the batch is one instance of a single indexed draw into a layered
-// D32 array image, so a batch costs one render pass (LIMITS.md). A scene
-// with cut-out materials draws primitive by primitive instead, the cut-outs
-// through a fragment shader that discards their holes.
+// Shadow maps for a batch of lights, in one render pass into a layered D32
+// array image (LIMITS.md): each view (cube face or orthographic map) picks
+// its layer in the vertex shader from the instance index. Unculled, every
+// primitive is one draw instanced over the batch's views; culled
+// (cull_with), each view draws its own runs of surviving clusters
+// (render/shadow_clusters.h), all of them through one indirect multi-draw.
+// Cut-out materials draw through a fragment shader that discards their
+// holes, primitive by primitive.
 #pragma once
 
 #include <vector>
