@@ -20,7 +20,7 @@ import sys
 sys.dont_write_bytecode = True  # the regeneration test runs this from the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from scenes import caustic, cornell, courtyard, furnace, gallery, hall, kitchen, tableau  # noqa: E402
+from scenes import caustic, cornell, courtyard, furnace, gallery, hall, kitchen, sphere_room, tableau  # noqa: E402
 
 SCENES = [
     ("cornell.gltf", cornell.cornell),
@@ -32,7 +32,7 @@ SCENES = [
     ("gallery.gltf", gallery.scene),
 ]
 # Demonstrations for the docs' figures, not built-ins: --demos DIR writes them.
-DEMOS = [("caustic.gltf", caustic.scene), ("courtyard.gltf", courtyard.scene)]
+DEMOS = [("caustic.gltf", caustic.scene), ("courtyard.gltf", courtyard.scene), ("sphere_room.gltf", sphere_room.scene)]
 
 
 def main():
