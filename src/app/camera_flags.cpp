@@ -5,6 +5,8 @@
 #include "scene/builtin.h"
 #include "scene/camera.h"
 #include "scene/subdivide.h"
+#include "core/error.h"
+#include "host/memory_budget.h"
 
 namespace vsl {
 
@@ -25,7 +27,15 @@ void apply_camera_flags(const Options& o, Scene& scene) {
 
 Scene load_for_command(const Options& o) {
   Scene s = load_scene(o.scene);
-  if (o.subdivide > 0) subdivide(s, o.subdivide);
+  if (o.subdivide > 0) {
+    // About 300 bytes per triangle at the peak: the scene, the BVH, the GPU
+    // scene's buffers and the shadow clusters' sorted copy.
+    const std::uint64_t need = std::uint64_t(o.subdivide) * 300, have = physical_memory_bytes();
+    if (have > 0 && need > have / 10 * 8)
+      fail("--subdivide ", o.subdivide, ": about ", need >> 30, " GiB for the triangles, over 80% of this machine's ",
+           have >> 30, " GiB");
+    subdivide(s, o.subdivide);
+  }
   apply_camera_flags(o, s);
   for (const std::string& w : s.warnings) std::fprintf(stderr, "vsl: warning: %s\n", w.c_str());
   if (!o.env.empty()) {

@@ -81,6 +81,8 @@ TEST_F(Cli, BadFlagsAreRefused) {
   expect_one_line_error(run_vsl("paint"), "unknown command 'paint'");
   expect_one_line_error(run_vsl("render --res 0x0" + out), "--res");
   expect_one_line_error(run_vsl("render --res 64" + out), "--res");
+  // More triangles than this machine's memory holds: refused before any is made.
+  expect_one_line_error(run_vsl("render cornell --subdivide 268435456" + out), "--subdivide 268435456: about");
   expect_one_line_error(run_vsl("render --res 64x-3" + out), "--res");
   expect_one_line_error(run_vsl("render --spp -1" + out), "--spp");
   expect_one_line_error(run_vsl("render --spp many" + out), "--spp");
