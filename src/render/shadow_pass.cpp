@@ -13,6 +13,31 @@
 
 namespace vsl {
 
+namespace {
+
+// The depth-only draw of shadow views: vertex positions only, no culling,
+// reversed depth.
+GraphicsDesc shadow_graphics_desc(VkShaderModule vert, VkPipelineLayout layout, VkRenderPass pass) {
+  GraphicsDesc gd;
+  gd.vert = vert;
+  gd.layout = layout;
+  gd.render_pass = pass;
+  gd.vertex_stride = sizeof(Vertex);
+  gd.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
+  gd.cull = VK_CULL_MODE_NONE;  // open geometry casts shadows from both sides
+  // No slope-scaled raster bias: the receiver's normal offset of 1.5 texels
+  // clears a planar surface's own depth under the 2x2 filter at every angle
+  // (it needs 1.5 sin(theta)), while a slope bias pushes an occluder back by
+  // up to a texel times tan(theta) and lets light through where a thin wall
+  // meets a ceiling (in a zero-thickness room under a sun, a slope bias of 1.5
+  // let 6x (VPL maps, 128 texels) to 28x (direct, 512) more light through).
+  gd.depth_bias = false;
+  gd.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
+  return gd;
+}
+
+}  // namespace
+
 ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution, uint32_t layers,
                        VkBuffer lights, VkBuffer views)
     : scene_(&scene), resolution_(resolution), layers_(layers), ctx_(&ctx) {
@@ -26,52 +51,41 @@ ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution,
 
   sampler_ = make_compare_sampler(ctx, VK_COMPARE_OP_GREATER_OR_EQUAL);  // reversed depth (shared/shadow.h)
 
-  RenderPassDesc rd;
-  rd.depth = VK_FORMAT_D32_SFLOAT;
-  rd.store_depth = true;
-  rd.depth_final = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
-  pass_ = make_render_pass(ctx, rd);
-  framebuffer_ = make_framebuffer(ctx, pass_, {maps_.view()}, resolution, resolution, layers);
-
   for (const Material& m : scene.scene().materials) cutouts_ = cutouts_ || m.alpha_mode != AlphaMode::Opaque;
-  set_layout_ = make_set_layout(
-      ctx, {{SHADOW_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-            {SHADOW_BIND_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-            {SHADOW_BIND_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+  // The render pass, layouts and depth-only pipeline are the same for every
+  // shadow pass: built once per Context (lavapipe compiles a pipeline in
+  // milliseconds, and the viewer makes shadow passes every frame).
+  compiled_ = std::static_pointer_cast<Compiled>(ctx.cached("shadow pass", [&]() -> std::shared_ptr<void> {
+    auto c = std::make_shared<Compiled>();
+    RenderPassDesc rd;
+    rd.depth = VK_FORMAT_D32_SFLOAT;
+    rd.store_depth = true;
+    rd.depth_final = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+    c->pass = make_render_pass(ctx, rd);
+    c->set_layout = make_set_layout(
+        ctx, {{SHADOW_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+              {SHADOW_BIND_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+              {SHADOW_BIND_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+    c->layout = make_pipeline_layout(ctx, {c->set_layout}, sizeof(shader::ShadowPush), VK_SHADER_STAGE_VERTEX_BIT);
+    ShaderModule vert = make_shader(ctx, spv_shadow_vert, sizeof(spv_shadow_vert));
+    c->pipeline = make_graphics_pipeline(ctx, shadow_graphics_desc(vert, c->layout, c->pass));
+    return c;
+  }));
+  framebuffer_ = make_framebuffer(ctx, compiled_->pass, {maps_.view()}, resolution, resolution, layers);
   pool_ = make_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}}, 1);
-  set_ = allocate_set(ctx, pool_, set_layout_);
+  set_ = allocate_set(ctx, pool_, compiled_->set_layout);
   DescriptorWriter(set_)
       .buffer(SHADOW_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights)
       .buffer(SHADOW_BIND_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, views)
       .buffer(SHADOW_BIND_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, scene.materials())
       .flush(ctx);
-  layout_ = make_pipeline_layout(ctx, {set_layout_}, sizeof(shader::ShadowPush),
-                                 VK_SHADER_STAGE_VERTEX_BIT);
-
-  ShaderModule vert = make_shader(ctx, spv_shadow_vert, sizeof(spv_shadow_vert));
-  GraphicsDesc gd;
-  gd.vert = vert;
-  gd.layout = layout_;
-  gd.render_pass = pass_;
-  gd.vertex_stride = sizeof(Vertex);
-  gd.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
-  gd.cull = VK_CULL_MODE_NONE;  // open geometry casts shadows from both sides
-  // No slope-scaled raster bias: the receiver's normal offset of 1.5 texels
-  // clears a planar surface's own depth under the 2x2 filter at every angle
-  // (it needs 1.5 sin(theta)), while a slope bias pushes an occluder back by
-  // up to a texel times tan(theta) and lets light through where a thin wall
-  // meets a ceiling (in a zero-thickness room under a sun, a slope bias of 1.5
-  // let 6x (VPL maps, 128 texels) to 28x (direct, 512) more light through).
-  gd.depth_bias = false;
-  gd.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
-  pipeline_ = make_graphics_pipeline(ctx, gd);
 
   if (cutouts_) {
-    alpha_layout_ = make_pipeline_layout(ctx, {set_layout_, scene.material_set_layout()}, sizeof(shader::ShadowPush),
-                                         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+    alpha_layout_ = make_pipeline_layout(ctx, {compiled_->set_layout, scene.material_set_layout()},
+                                         sizeof(shader::ShadowPush), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
     ShaderModule avert = make_shader(ctx, spv_shadow_alpha_vert, sizeof(spv_shadow_alpha_vert));
     ShaderModule afrag = make_shader(ctx, spv_shadow_alpha_frag, sizeof(spv_shadow_alpha_frag));
-    GraphicsDesc ad = gd;
+    GraphicsDesc ad = shadow_graphics_desc(avert, alpha_layout_, compiled_->pass);
     ad.vert = avert;
     ad.frag = afrag;
     ad.layout = alpha_layout_;
@@ -100,7 +114,7 @@ struct Run {
 void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count) {
   VkClearValue clear{};
   clear.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
-  begin_pass(cb, pass_, framebuffer_, resolution_, resolution_, {clear});
+  begin_pass(cb, compiled_->pass, framebuffer_, resolution_, resolution_, {clear});
   const Scene& scene = scene_->scene();
   const std::vector<Primitive>& prims = scene_->shadow_primitives();
   triangles_drawn_ = 0;
@@ -110,9 +124,9 @@ void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_c
     vkCmdBindVertexBuffers(cb, 0, 1, &vb, &offset);
     vkCmdBindIndexBuffer(cb, scene_->shadow_indices(), 0, VK_INDEX_TYPE_UINT32);
     shader::ShadowPush push{first_view, resolution_, 0, 0};
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
-    vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, compiled_->pipeline);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, compiled_->layout, 0, 1, &set_, 0, nullptr);
+    vkCmdPushConstants(cb, compiled_->layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
 
     // Per primitive, the runs of index buffer each view draws: the whole
     // primitive, or (culling) its surviving clusters merged where adjacent.

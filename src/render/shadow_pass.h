@@ -8,6 +8,7 @@
 // holes, primitive by primitive.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "gpu/handle.h"
@@ -41,13 +42,16 @@ class ShadowPass {
   uint32_t resolution_, layers_;
   Image2D maps_;
   Sampler sampler_;
-  RenderPass pass_;
+  struct Compiled {  // shared by every shadow pass of a Context
+    RenderPass pass;
+    DescriptorSetLayout set_layout;
+    PipelineLayout layout;
+    PipelineHandle pipeline;
+  };
+  std::shared_ptr<Compiled> compiled_;
   Framebuffer framebuffer_;
-  DescriptorSetLayout set_layout_;
   DescriptorPool pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
-  PipelineLayout layout_;
-  PipelineHandle pipeline_;
   bool cutouts_ = false;
   PipelineLayout alpha_layout_;
   PipelineHandle alpha_pipeline_;
