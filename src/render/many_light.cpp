@@ -2,34 +2,19 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <cstring>
-#include <optional>
 
 #include "core/error.h"
-#include "core/progress.h"
-#include "core/random.h"
-#include "core/sampling.h"
-#include "gpu/kernel.h"
 #include "gpu/timer.h"
 #include "host/light_sources.h"
 #include "host/light_tracer.h"
+#include "host/memory_budget.h"
 #include "host/mrcs.h"
 #include "host/pack_light.h"
 #include "host/radius.h"
 #include "host/ray_scene.h"
-#include "scene/camera.h"
-#include "render/background.h"
-#include "render/columns.h"
-#include "render/pass_util.h"
-#include "render/rows.h"
-#include "render/gbuffer_pass.h"
-#include "render/lights.h"
-#include "render/accumulate.h"
 #include "render/check.h"
-#include "host/memory_budget.h"
-#include "render/shadow_pass.h"
-#include "shaders/shade_many.comp.h"
+#include "render/columns.h"
+#include "render/rows.h"
 
 namespace vsl {
 
