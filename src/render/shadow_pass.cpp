@@ -40,7 +40,7 @@ GraphicsDesc shadow_graphics_desc(VkShaderModule vert, VkPipelineLayout layout, 
 
 ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution, uint32_t layers,
                        VkBuffer lights, VkBuffer views)
-    : scene_(&scene), resolution_(resolution), layers_(layers), ctx_(&ctx) {
+    : scene_(&scene), resolution_(resolution), ctx_(&ctx) {
   ImageDesc d;
   d.format = VK_FORMAT_D32_SFLOAT;
   d.width = d.height = resolution;

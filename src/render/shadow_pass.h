@@ -39,7 +39,7 @@ class ShadowPass {
 
  private:
   const SceneGpu* scene_;
-  uint32_t resolution_, layers_;
+  uint32_t resolution_;
   Image2D maps_;
   Sampler sampler_;
   struct Compiled {  // shared by every shadow pass of a Context

@@ -95,6 +95,7 @@ std::vector<Case> cases() {
       {"point_near_ceiling", [] { return test::point_near_ceiling_scene(); }, 24, 64, 1500, 0.15},
       {"cornell_under_sky", [] { return with_sky(shipped("cornell"), {0.5f, 0.6f, 0.7f}); }, 24, 64, 1500, 0.22},
       {"gallery", [] { return shipped("gallery"); }, 24, 64, 1500, 0.2},
+      {"curved_room", [] { return test::curved_room_scene(); }, 24, 64, 1500, 0.2},
   };
 }
 

@@ -9,6 +9,7 @@
 #include "scene/builder.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
+#include "scene/subdivide.h"
 
 namespace vsl::test {
 
@@ -153,6 +154,54 @@ inline Scene sunlit_box_scene() {
   sun.intensity = 3.0f;
   s.lights.push_back(sun);
   s.cameras.push_back(look_at_camera({1.5f, 2.5f, 3.5f}, {0.0f, 0.3f, 0.0f}, {0.0f, 1.0f, 0.0f}, 0.9f));
+  return s;
+}
+
+// A UV sphere of `rings` x 2 `rings` quads (two triangles each), facing out.
+inline void add_sphere(Scene& s, glm::vec3 centre, float radius, int rings, int material) {
+  const auto base = std::uint32_t(s.vertices.size());
+  const int segs = 2 * rings;
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j <= segs; ++j) {
+      const float th = float(M_PI) * float(i) / float(rings), ph = 2.0f * float(M_PI) * float(j) / float(segs);
+      const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
+      Vertex v;
+      v.position = centre + radius * n;
+      v.normal = n;
+      s.vertices.push_back(v);
+      s.bounds.extend(v.position);
+    }
+  const std::uint32_t first = std::uint32_t(s.indices.size());
+  const auto at = [&](int i, int j) { return base + std::uint32_t(i * (segs + 1) + j); };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segs; ++j) {
+      // Counter-clockwise seen from outside; the pole rows' degenerate halves are skipped.
+      if (i > 0) s.indices.insert(s.indices.end(), {at(i, j), at(i, j + 1), at(i + 1, j)});
+      if (i + 1 < rings) s.indices.insert(s.indices.end(), {at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+    }
+  s.primitives.push_back({first, std::uint32_t(s.indices.size()) - first, material});
+}
+
+// Curved, finely tessellated geometry (issue 14's large scenes in small): a
+// closed Lambert room under a ceiling lamp with a glossy metal sphere and a
+// plastic one, 30k triangles in all, the room's walls midpoint-split too
+// (scene/subdivide.h). The GPU's shadow maps draw it culled per cluster and
+// simplified (the defaults); the CPU estimators trace the full triangles.
+inline Scene curved_room_scene() {
+  Scene s;
+  s.materials = {lambert(glm::vec3(0.7f)), emitter(8.0f), glossy(glm::vec3(0.9f, 0.7f, 0.4f), 1.0f, 0.25f),
+                 glossy(glm::vec3(0.7f, 0.1f, 0.08f), 0.0f, 0.35f)};
+  add_axis_quad(s, 1, 0.0f, -1.0f, 1.0f, -1.0f, 1.0f, true, 0);   // floor
+  add_axis_quad(s, 1, 2.0f, -1.0f, 1.0f, -1.0f, 1.0f, false, 0);  // ceiling
+  add_axis_quad(s, 0, -1.0f, 0.0f, 2.0f, -1.0f, 1.0f, true, 0);
+  add_axis_quad(s, 0, 1.0f, 0.0f, 2.0f, -1.0f, 1.0f, false, 0);
+  add_axis_quad(s, 2, -1.0f, -1.0f, 1.0f, 0.0f, 2.0f, true, 0);
+  add_axis_quad(s, 2, 1.0f, -1.0f, 1.0f, 0.0f, 2.0f, false, 0);
+  add_axis_quad(s, 1, 1.99f, -0.25f, 0.25f, -0.25f, 0.25f, false, 1);  // lamp, facing down
+  add_sphere(s, {-0.4f, 0.4f, -0.2f}, 0.4f, 48, 2);
+  add_sphere(s, {0.45f, 0.3f, 0.3f}, 0.3f, 48, 3);
+  subdivide(s, 30000);
+  s.cameras.push_back(look_at_camera({0.0f, 1.2f, 0.95f}, {0.0f, 0.4f, -0.3f}, {0.0f, 1.0f, 0.0f}, 1.3f));
   return s;
 }
 
