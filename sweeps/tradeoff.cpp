@@ -3,7 +3,8 @@
 //
 // Each method runs its main knobs: the path tracer its passes; VSL its light
 // and column counts, radius scale and sample multiplier; clamped VPL its
-// light count and clamp; plus unclamped VPL. Every image is compared with the
+// light count and clamp; plus unclamped VPL; progressive VSL its pass count
+// (one run, measured after 1, 2, 4, ... passes). Every image is compared with the
 // reference by relMSE, (x - r)^2 / (r^2 + 0.01) averaged over pixels and RGB.
 // All renders sample pixel centres (one raster sample per pixel), and so
 // does the reference, so the images compare pixel for pixel.
@@ -24,6 +25,8 @@
 #include "gpu/context.h"
 #include "host/path_tracer.h"
 #include "render/many_light.h"
+#include "render/progressive.h"
+#include "render/renderer.h"
 #include "scene/builtin.h"
 
 using namespace vsl;
@@ -165,6 +168,49 @@ int main(int argc, char** argv) {
         if (k.vsl_samples != 1) r.label += cat(", samples x", k.vsl_samples);
         r.m = compare_images(out.image, ref, 0.01);
         report(r);
+      }
+
+    // Progressive VSL: one run per seed, its running mean measured at
+    // powers of two (the comparison's own time left out).
+    struct Pass {
+      std::uint64_t lights;
+      int cols;
+      float radius_scale;
+    };
+    for (const Pass& k : {Pass{1000, 100, 2.0f}, Pass{2500, 300, 2.0f}})
+      for (int s = 1; s <= seeds; ++s) {
+        RenderSettings rs;
+        rs.width = rs.height = res;
+        rs.quiet = true;
+        rs.method = Method::VslProgressive;
+        rs.lights = k.lights;
+        rs.cols = k.cols;
+        rs.radius_scale = k.radius_scale;
+        rs.pixel_centres = true;  // as the reference
+        rs.spp = 16;
+        rs.checkpoint = 1;
+        rs.seed = rs.cluster_seed = std::uint64_t(s) * 1000;  // its passes take seed + i
+        Renderer renderer(&ctx, scene);
+        const auto t = Clock::now();
+        double excluded = 0.0;
+        RenderHooks hooks;
+        hooks.on_checkpoint = [&](const Image& img, int n) {
+          if (n & (n - 1)) return;
+          const auto tc = Clock::now();
+          Row r;
+          r.seconds = since(t) - excluded;
+          r.method = "vsl-progressive";
+          r.lights = k.lights;
+          r.cols = k.cols;
+          r.spp = n;
+          r.radius_scale = k.radius_scale;
+          r.seed = s;
+          r.label = cat(k.lights, " lights, ", k.cols, " cols, radius scale ", k.radius_scale, ", ", n, " passes");
+          r.m = compare_images(img, ref, 0.01);
+          report(r);
+          excluded += since(tc);
+        };
+        renderer.render(rs, hooks);
       }
 
     std::string csv = "scene,method,label,lights,cols,spp,clamp,radius_scale,vsl_samples,seed,seconds,relmse,rmse,smape,"

@@ -78,8 +78,10 @@ def main():
 
     summary = summarise(load(args.csv))
     scenes = sorted({s["scene"] for s in summary})
-    colors = {"pt": "#444444", "vsl": "#d62728", "vpl-clamped": "#1f77b4", "vpl": "#2ca02c"}
-    names = {"pt": "path tracer (CPU)", "vsl": "VSL (GPU)", "vpl-clamped": "clamped VPL (GPU)", "vpl": "VPL (GPU)"}
+    colors = {"pt": "#444444", "vsl": "#d62728", "vsl-progressive": "#9467bd", "vpl-clamped": "#1f77b4",
+              "vpl": "#2ca02c"}
+    names = {"pt": "path tracer (CPU)", "vsl": "VSL (GPU)", "vsl-progressive": "progressive VSL (GPU)",
+             "vpl-clamped": "clamped VPL (GPU)", "vpl": "VPL (GPU)"}
     lines = ["# Speed against accuracy", "",
              "Made by `bash tools/tradeoff.sh`; relMSE against a converged path-traced reference, "
              "time of one render, medians over seeds. Device: " + (summary[0]["device"] if summary else "?") + ".", ""]
@@ -87,11 +89,17 @@ def main():
     for scene in scenes:
         rows = [s for s in summary if s["scene"] == scene]
         fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=110)
-        for method in ["pt", "vsl", "vpl-clamped", "vpl"]:
+        for method in ["pt", "vsl", "vsl-progressive", "vpl-clamped", "vpl"]:
             pts = sorted((r["seconds"], r["relmse"], r["label"]) for r in rows if r["method"] == method)
             if not pts:
                 continue
-            if method == "pt":
+            if method == "vsl-progressive":
+                # One curve per per-pass configuration: its passes in order.
+                for i, cfg in enumerate(sorted({p[2].rsplit(", ", 1)[0] for p in pts})):
+                    c = sorted(p for p in pts if p[2].rsplit(", ", 1)[0] == cfg)
+                    ax.plot([p[0] for p in c], [p[1] for p in c], "-s" if i == 0 else "--^", color=colors[method],
+                            label=f"{names[method]}: {cfg}", markersize=4)
+            elif method == "pt":
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], "-o", color=colors[method], label=names[method])
             else:
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], "o", color=colors[method], label=names[method])
@@ -101,7 +109,7 @@ def main():
         ax.set_ylabel("relMSE against the reference")
         ax.set_title(scene)
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend()
+        ax.legend(fontsize=7)
         fig.tight_layout()
         png = os.path.join(args.out, f"tradeoff-{scene}.png")
         fig.savefig(png)

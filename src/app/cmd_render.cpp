@@ -37,14 +37,15 @@ std::string joined_args(const Options& o) {
   return s;
 }
 
-// Ctrl-C during a path-traced render: finish the pass, write what is done.
+// Ctrl-C during a progressive render (pt, vsl-progressive): finish the
+// pass, write what is done.
 std::atomic<bool> g_interrupted{false};
 
 extern "C" void on_interrupt(int) { g_interrupted.store(true); }
 
-RenderResult run_path_tracer(const Options& o, Renderer& renderer, const Metadata& meta) {
+RenderResult run_progressive(const Options& o, Renderer& renderer, const Metadata& meta) {
   const RenderSettings& rs = o.render;
-  PathTraceHooks hooks;
+  RenderHooks hooks;
   hooks.stop = &g_interrupted;
   Progress progress("render: pass", rs.spp, rs.quiet);
   hooks.on_progress = [&](int passes, int) { progress.update(passes); };
@@ -57,7 +58,7 @@ RenderResult run_path_tracer(const Options& o, Renderer& renderer, const Metadat
   RenderResult r = renderer.render(rs, hooks);
   std::signal(SIGINT, SIG_DFL);
   progress.finish();
-  const int passes = r.stats.path_tracer.passes;
+  const int passes = rs.method == Method::Pt ? r.stats.path_tracer.passes : r.stats.progressive.passes;
   if (g_interrupted.load() && !rs.quiet)
     std::fprintf(stderr, "vsl: interrupted after %d passes; writing them\n", passes);
   if (passes == 0) fail("interrupted before the first pass finished: nothing to write");
@@ -75,7 +76,8 @@ int validation_status(int messages) {
 int cmd_render(const Options& o) {
   const auto t0 = Clock::now();
   // Installed first, so an early Ctrl-C is not lost either.
-  if (o.render.method == Method::Pt) std::signal(SIGINT, on_interrupt);
+  const bool progressive = is_progressive(o.render.method);
+  if (progressive) std::signal(SIGINT, on_interrupt);
   // Refuse unwritable outputs before any work is done.
   check_writable(o.exr);
   check_writable(o.png);
@@ -102,15 +104,17 @@ int cmd_render(const Options& o) {
   const auto t1 = Clock::now();
   Renderer renderer(ctx ? &*ctx : nullptr, scene);
   RenderResult r;
-  if (cpu) {
-    r = run_path_tracer(o, renderer, meta);
-    if (o.render.check) r.stats.nonfinite.emplace_back("path_trace", r.image.count_nonfinite());
+  if (progressive) {
+    r = run_progressive(o, renderer, meta);
+    if (o.render.check && cpu) r.stats.nonfinite.emplace_back("path_trace", r.image.count_nonfinite());
   } else {
     r = renderer.render(o.render);
   }
   const RenderStats::PathTracer& pt = r.stats.path_tracer;
   const double t_render = seconds_since(t1);
   meta.push_back({"vsl:renderSeconds", std::to_string(t_render)});
+  if (progressive)
+    meta.push_back({"vsl:passes", std::to_string(cpu ? pt.passes : r.stats.progressive.passes)});
 
   const std::size_t nonfinite = r.image.count_nonfinite();
   if (nonfinite) std::fprintf(stderr, "vsl: warning: %zu non-finite pixel values\n", nonfinite);
@@ -133,6 +137,7 @@ int cmd_render(const Options& o) {
                      {"cols", rs.cols},
                      {"radius_k", rs.radius_k},
                      {"radius_scale", rs.radius_scale},
+                     {"radius_alpha", rs.radius_alpha},
                      {"vsl_samples", rs.vsl_samples},
                      {"vsl_crease", rs.vsl_crease},
                      {"max_depth", rs.max_depth},
@@ -173,6 +178,15 @@ int cmd_render(const Options& o) {
                           {"rays_per_second", pt.seconds > 0.0 ? double(pt.rays) / pt.seconds : 0.0},
                           {"threads", pt.threads},
                           {"interrupted", g_interrupted.load()}};
+    if (rs.method == Method::VslProgressive) {
+      const RenderStats::Progressive& p = r.stats.progressive;
+      j["progressive"] = {{"passes", p.passes},
+                          {"alpha", p.alpha},
+                          {"last_radius_factor", p.last_radius_factor},
+                          {"relative_error", p.relative_error},
+                          {"seconds", p.seconds},
+                          {"interrupted", g_interrupted.load()}};
+    }
     write_text_file(o.stats, j.dump(2) + "\n");
   }
   if (!o.render.quiet)

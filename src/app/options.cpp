@@ -74,7 +74,8 @@ Method parse_method(const std::string& v) {
   if (v == "vpl-clamped") return Method::VplClamped;
   if (v == "direct") return Method::Direct;
   if (v == "pt") return Method::Pt;
-  fail("--method: unknown method '", v, "' (vsl, vpl, vpl-clamped, direct, pt)");
+  if (v == "vsl-progressive") return Method::VslProgressive;
+  fail("--method: unknown method '", v, "' (vsl, vsl-progressive, vpl, vpl-clamped, direct, pt)");
 }
 
 std::string stem(const std::string& scene) {
@@ -133,8 +134,10 @@ std::string usage(const std::string& command) {
         "  -o FILE              EXR output (default: <scene>.exr)\n"
         "  --png FILE           PNG output (default: the EXR path with .png)\n"
         "  --res WxH            image size in pixels (default 512x512)\n"
-        "  --method M           vsl (default), vpl (glossy emission, no clamp),\n"
-        "                       vpl-clamped (diffuse emission and --clamp), direct,\n"
+        "  --method M           vsl (default), vsl-progressive (passes of vsl whose\n"
+        "                       radii shrink: converges to the unbiased image),\n"
+        "                       vpl (glossy emission, no clamp), vpl-clamped\n"
+        "                       (diffuse emission and --clamp), direct,\n"
         "                       pt (the CPU reference path tracer)\n"
         "  --lights N           virtual lights to trace (default 10000)\n"
         "  --rows R             MRCS rows: sampled pixels (default 300)\n"
@@ -147,15 +150,18 @@ std::string usage(const std::string& command) {
         "                       compute where the device cannot blend RGBA32F)\n"
         "  --radius-k K         VSL radius from the K-th nearest light (default 10)\n"
         "  --radius-scale S     VSL radius = S * that distance (default 2)\n"
+        "  --radius-alpha A     vsl-progressive: radius reduction, r_i^2 = r_(i-1)^2\n"
+        "                       (i + A) / (i + 1); 1 keeps the radius (default 0.5)\n"
         "  --vsl-samples M      multiplier of the VSL sample count (default 1)\n"
         "  --vsl-crease on|off  the authors' crease normalisation of the VSL (default on)\n"
         "  --clamp X            vpl-clamped: largest RGB contribution per light (default 0.01)\n"
         "  --indirect-only      leave out the direct light (bounce-0 lights)\n"
         "  --max-depth D        longest light path, in scattering events: 1 = direct\n"
         "                       light only (pbrt's maxdepth; default 32, every method)\n"
-        "  --spp N              jittered samples per pixel (default 1; pt: passes)\n"
-        "  --time-limit T       pt: stop after T seconds (at a whole pass)\n"
-        "  --checkpoint K       pt: write the outputs every K passes\n"
+        "  --spp N              jittered samples per pixel (default 1; pt and\n"
+        "                       vsl-progressive: passes, one sample each)\n"
+        "  --time-limit T       pt, vsl-progressive: stop after T seconds (at a whole pass)\n"
+        "  --checkpoint K       pt, vsl-progressive: write the outputs every K passes\n"
         "  --seed S             random seed (default 1)\n"
         "  --area-samples M     direct: point samples over the area lights (default 64)\n"
         "  --shadow-res P       shadow-map resolution (default 512 direct, 256 virtual lights)\n"
@@ -353,6 +359,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--lights") o.lights = std::uint64_t(parse_int(a, value(), 1, 100000000));
     else if (a == "--radius-k") o.radius_k = int(parse_int(a, value(), 1, 1000));
     else if (a == "--radius-scale") o.radius_scale = parse_float(a, value(), 1e-6, 1e6);
+    else if (a == "--radius-alpha") r.radius_alpha = parse_float(a, value(), 1e-3, 1.0);
     else if (a == "--radius-constant") o.radius_constant = parse_float(a, value(), 1e-9, 10.0);
     else if (a == "--json") o.json = value();
     else if (a == "--error-image") o.error_image = value();

@@ -37,7 +37,7 @@ Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, Gbuf
       timer.end(cb);
       for (int sample = 0; sample < s.spp; ++sample) {
         timer.begin(cb, "gbuffer");
-        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, pixel_jitter(uint32_t(sample), uint32_t(s.spp), s.seed)));
+        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, gbuffer_jitter(s, sample)));
         timer.end(cb);
         shader::ShadePush push{};
         push.camera = glm::vec4(cam.position, 1.0f / float(s.spp));

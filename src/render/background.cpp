@@ -10,14 +10,18 @@ namespace vsl {
 
 void add_environment_background(Image& img, const Scene& scene, const RenderSettings& s) {
   if (!scene.environment.present() || s.indirect_only) return;
-  const RayScene rays(scene);
+  add_environment_background(img, scene, RayScene(scene), s);
+}
+
+void add_environment_background(Image& img, const Scene& scene, const RayScene& rays, const RenderSettings& s) {
+  if (!scene.environment.present() || s.indirect_only) return;
   const Camera cam = active_camera(scene);
   const int spp = std::max(1, s.spp);
   tbb::parallel_for(0, img.height, [&](int y) {
     for (int x = 0; x < img.width; ++x) {
       glm::vec3 sum(0.0f);
       for (int k = 0; k < spp; ++k) {
-        const glm::vec2 j = pixel_jitter(uint32_t(k), uint32_t(spp), s.seed);
+        const glm::vec2 j = gbuffer_jitter(s, k);
         glm::vec3 o, d;
         camera_ray(cam, img.width, img.height, float(x) + j.x, float(y) + j.y, o, d);
         Hit hit;

@@ -9,8 +9,11 @@
 
 namespace vsl {
 
+class RayScene;
+
 // Adds it to `img` (the GPU methods' output); nothing without an
 // environment or with --indirect-only (it is emission seen directly).
+void add_environment_background(Image& img, const Scene& scene, const RayScene& rays, const RenderSettings& s);
 void add_environment_background(Image& img, const Scene& scene, const RenderSettings& s);
 
 }  // namespace vsl

@@ -14,6 +14,7 @@
 #include "render/gbuffer_pass.h"
 #include "render/many_light.h"
 #include "render/path_tracer_settings.h"
+#include "render/progressive.h"
 #include "render/scene_gpu.h"
 
 namespace vsl {
@@ -69,7 +70,7 @@ GbufferPass& Renderer::gbuffer(const RenderSettings& s) { return *target(s).gbuf
 
 Image2D& Renderer::accumulation(const RenderSettings& s) { return *target(s).accum; }
 
-RenderResult Renderer::render(const RenderSettings& s, const PathTraceHooks& hooks) {
+RenderResult Renderer::render(const RenderSettings& s, const RenderHooks& hooks) {
   RenderResult r;
   if (s.method == Method::Pt) {
     PathTracerOptions po = path_tracer_options(s);
@@ -82,6 +83,7 @@ RenderResult Renderer::render(const RenderSettings& s, const PathTraceHooks& hoo
     r.stats.path_tracer = {pt.passes, pt.paths, pt.rays, pt.threads, pt.seconds};
     return r;  // the path tracer sees the environment itself
   }
+  if (s.method == Method::VslProgressive) return render_progressive(*this, s, hooks);
   if (s.method == Method::Direct) {
     r = render_direct(context(s), scene_, s, gpu_scene(s), gbuffer(s), accumulation(s));
   } else {
@@ -92,7 +94,7 @@ RenderResult Renderer::render(const RenderSettings& s, const PathTraceHooks& hoo
     r = render_many(*ctx_, scene_, s, bvh, gpu_scene(s), gbuffer(s), accumulation(s));
     r.stats.host_seconds.insert(r.stats.host_seconds.begin(), {"bvh", t_bvh});
   }
-  add_environment_background(r.image, scene_, s);
+  if (scene_.environment.present()) add_environment_background(r.image, scene_, rays(), s);
   return r;
 }
 

@@ -33,9 +33,9 @@ struct RenderResult {
   RenderStats stats;
 };
 
-// What a long path-traced render reports as it goes (vsl render's progress,
-// checkpoints and Ctrl-C).
-struct PathTraceHooks {
+// What a progressive render (pt, vsl-progressive) reports as it goes (vsl
+// render's progress, checkpoints and Ctrl-C).
+struct RenderHooks {
   std::function<void(const Image&, int passes)> on_checkpoint;
   std::function<void(int passes, int total)> on_progress;
   const std::atomic<bool>* stop = nullptr;
@@ -50,7 +50,7 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  RenderResult render(const RenderSettings& settings, const PathTraceHooks& hooks = {});
+  RenderResult render(const RenderSettings& settings, const RenderHooks& hooks = {});
   // The rows, clustering and columns for a given light set (tests and
   // benchmarks inject their own lights).
   RenderResult render_lights(const RenderSettings& settings, const std::vector<shader::VslLight>& lights);

@@ -98,7 +98,7 @@ ReducedMatrix rows_on_gpu(Context& ctx, const Scene& scene, const SceneGpu& gpu_
       timer.reset(cb);
       if (b == 0) {
         timer.begin(cb, "gbuffer");
-        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, pixel_jitter(0, uint32_t(s.spp), s.seed)));
+        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, gbuffer_jitter(s, 0)));
         timer.end(cb);
         setup.dispatch(cb, &rp, (R + CONFIG_ITEM_GROUP - 1) / CONFIG_ITEM_GROUP);
         memory_barrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,

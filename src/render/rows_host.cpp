@@ -41,7 +41,7 @@ ReducedMatrix rows_on_host(const Scene& scene, const RayScene& rays, const std::
   m.cols = uint32_t(lights.size());
   m.rgb.assign(std::size_t(m.rows) * m.cols, glm::vec3(0.0f));
   const Camera cam = active_camera(scene);
-  const glm::vec2 jitter = pixel_jitter(0, uint32_t(s.spp), s.seed);
+  const glm::vec2 jitter = gbuffer_jitter(s, 0);
   const float magnitude = std::max({1e-6f, glm::length(scene.bounds.lo), glm::length(scene.bounds.hi)});
   const int method = int(s.method);
   const uint32_t seed = uint32_t(s.seed);

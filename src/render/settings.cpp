@@ -1,5 +1,9 @@
 #include "render/settings.h"
 
+#include <cstdint>
+
+#include "core/sampling.h"
+
 namespace vsl {
 
 const char* method_name(Method m) {
@@ -9,8 +13,15 @@ const char* method_name(Method m) {
     case Method::VplClamped: return "vpl-clamped";
     case Method::Direct: return "direct";
     case Method::Pt: return "pt";
+    case Method::VslProgressive: return "vsl-progressive";
   }
   return "?";
+}
+
+glm::vec2 gbuffer_jitter(const RenderSettings& s, int sample) {
+  if (s.jitter_pass < 0) return pixel_jitter(uint32_t(sample), uint32_t(s.spp), s.seed);
+  const std::uint64_t index = std::uint64_t(s.jitter_pass) * std::uint64_t(s.spp) + std::uint64_t(sample);
+  return pixel_jitter(uint32_t(index), UINT32_MAX, 0);
 }
 
 void RenderStats::add_time(const std::string& stage, double seconds) {

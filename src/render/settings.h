@@ -6,12 +6,18 @@
 #include <utility>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "shared/method.h"
 
 namespace vsl {
 
 
 const char* method_name(Method m);
+
+struct RenderSettings;
+// Where G-buffer sample k of a render lies in its pixels, in [0, 1)^2.
+glm::vec2 gbuffer_jitter(const RenderSettings& s, int sample);
 
 // Where the MRCS rows are evaluated (render/rows.h).
 enum class RowsDevice { Host, Gpu };
@@ -46,10 +52,23 @@ struct RenderSettings {
   int light_shadow_resolution = 256;  // shadow maps of virtual lights and rows
   std::uint64_t cluster_seed = 1;     // MRCS rows and representatives
   float mrcs_uniform_mix = 0.05f;     // defensive share of uniform picks per cluster
-  // The CPU reference path tracer (method pt): --spp passes unless
+  // The progressive methods (pt, vsl-progressive): --spp passes unless
   // --time-limit seconds pass first; --checkpoint K writes every K passes.
   double time_limit = 0.0;
   int checkpoint = 0;
+  // vsl-progressive: pass i's radii are r_i^2 = r_{i-1}^2 (i + alpha) / (i + 1)
+  // (render/progressive.h); 1 keeps them. 1/2, not SPPM's 2/3: the VSL's
+  // bias falls as r, not r^2 (render/progressive.h, docs/tradeoff.md).
+  float radius_alpha = 0.5f;
+  // A progressive pass's G-buffer samples: numbers jitter_pass * spp + k of
+  // one fixed sequence (the same for every seed), so that the passes
+  // stratify the pixel together and two progressive renders of as many
+  // passes sample the same positions. -1: the render's own (pixel centres
+  // at --spp 1).
+  int jitter_pass = -1;
+  // Progressive passes at the pixel centres (the sweeps compare with
+  // centre-sampled references pixel for pixel).
+  bool pixel_centres = false;
   int width = 512;
   int height = 512;
   int spp = 1;                 // jittered G-buffer samples per pixel
@@ -87,6 +106,13 @@ struct RenderStats {
     int threads = 0;
     double seconds = 0.0;
   } path_tracer;
+  struct Progressive {  // method vsl-progressive (render/progressive.h)
+    int passes = 0;
+    double alpha = 1.0;
+    double last_radius_factor = 1.0;  // the last pass's radius over the first's
+    double relative_error = -1.0;     // RunningMean::relative_error (4 passes or more)
+    double seconds = 0.0;
+  } progressive;
   void add_time(const std::string& stage, double seconds);
   double time(const std::string& stage) const;
 };

@@ -33,8 +33,11 @@ bool draw_panel(RenderSettings& s, float& exposure, const PanelInfo& info) {
     changed |= slider_count("columns", s.cols, 1, 10000);
     changed |= ImGui::SliderInt("radius k", &s.radius_k, 1, 64);
     changed |= ImGui::SliderFloat("radius scale", &s.radius_scale, 0.05f, 16.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
-    if (s.method == Method::Vsl)
+    if (s.method == Method::Vsl) {
       changed |= ImGui::SliderFloat("VSL samples", &s.vsl_samples, 0.1f, 16.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+      // Radius reduction per batch while at rest (render/progressive.h); 1 keeps it.
+      changed |= ImGui::SliderFloat("radius alpha", &s.radius_alpha, 0.05f, 1.0f, "%.2f");
+    }
     if (s.method == Method::VplClamped)
       changed |= ImGui::SliderFloat("clamp", &s.clamp, 1e-4f, 10.0f, "%.4f", ImGuiSliderFlags_Logarithmic);
     int res = s.light_shadow_resolution;

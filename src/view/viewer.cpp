@@ -20,7 +20,8 @@
 #include "view/input.h"
 #include "view/panel.h"
 #include "view/presenter.h"
-#include "view/progressive.h"
+#include "core/running_mean.h"
+#include "render/progressive.h"
 #include "view/script.h"
 #include "view/window.h"
 
@@ -77,8 +78,11 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
 
     RenderSettings settings = cfg.render;
     settings.quiet = true;
+    // The viewer's vsl is progressive while the camera rests (its batches
+    // are progressive_pass's passes): one name for both in its menu.
+    if (settings.method == Method::VslProgressive) settings.method = Method::Vsl;
     float exposure = cfg.exposure;
-    Progressive progressive;
+    RunningMean progressive;
     Image shown;
     RenderStats stats;
     Input input(window);
@@ -145,10 +149,10 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
         preview_times.push_back(seconds_since(t_render));
         info.preview = true;
       } else {
-        // Batch k: its own light set and clustering, so the mean converges.
-        full.seed = settings.seed + std::uint64_t(progressive.count());
-        full.cluster_seed = full.seed;
-        progressive.add(renderer.render(full, stats));
+        // Batch k is pass k of a progressive render: its own light set,
+        // clustering and pixel jitter, and for VSL a radius that shrinks, so
+        // that the mean converges to the unbiased image.
+        progressive.add(renderer.render(progressive_pass(full, progressive.count()), stats));
         batch_times.push_back(seconds_since(t_render));
         accumulation_seconds += batch_times.back();
         result.convergence.push_back({progressive.count(), accumulation_seconds, progressive.relative_error()});

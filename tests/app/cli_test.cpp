@@ -1,6 +1,7 @@
 // The `vsl` command as a user meets it: help, bad flags with one-line errors
 // and a nonzero exit, no output file left behind by a failed run, and never
 // an existing output clobbered.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -86,6 +87,9 @@ TEST_F(Cli, BadFlagsAreRefused) {
   expect_one_line_error(run_vsl("render --res 64x-3" + out), "--res");
   expect_one_line_error(run_vsl("render --spp -1" + out), "--spp");
   expect_one_line_error(run_vsl("render --spp many" + out), "--spp");
+  expect_one_line_error(run_vsl("render --method vsl-progressive --radius-alpha 0" + out), "--radius-alpha");
+  expect_one_line_error(run_vsl("render --method vsl-progressive --radius-alpha 1.5" + out), "--radius-alpha");
+  expect_one_line_error(run_vsl("render --method progressive" + out), "unknown method 'progressive'");
   expect_one_line_error(run_vsl("render --exposure nan" + out), "--exposure");
   expect_one_line_error(run_vsl("render --exposure inf" + out), "--exposure");
   expect_one_line_error(run_vsl("render" + out + " --res"), "--res: missing value");
@@ -280,6 +284,48 @@ TEST_F(Cli, PathTracerPassesTimeLimitCheckpointsAndInterrupt) {
   expect_one_line_error(run_vsl("render --method pt --checkpoint 0 -o " + path("x.exr")), "--checkpoint");
 }
 
+
+// Progressive VSL from the command line: --spp passes, --time-limit,
+// --checkpoint and Ctrl-C as for the path tracer, recorded in --stats.
+TEST_F(Cli, ProgressiveVslPassesTimeLimitCheckpointsAndInterrupt) {
+  const std::string exr = path("p.exr"), stats = path("p.json");
+  const std::string small = " --res 16x16 --lights 200 --rows 16 --cols 16 --quiet";
+  auto r = run_vsl("render cornell-glossy --method vsl-progressive --spp 5 --checkpoint 2" + small + " -o " + exr +
+                   " --stats " + stats);
+  ASSERT_EQ(r.status, 0) << r.output;
+  {
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["settings"]["method"].get<std::string>(), "vsl-progressive");
+    EXPECT_EQ(j["progressive"]["passes"].get<int>(), 5);
+    EXPECT_NEAR(j["progressive"]["last_radius_factor"].get<double>(),
+                std::sqrt(1.5 / 2 * 2.5 / 3 * 3.5 / 4 * 4.5 / 5), 1e-6);
+    // Summed over the passes (the light tracer stops at a whole path).
+    EXPECT_GE(j["counts"]["virtual_lights"].get<long>(), 5 * 200);
+    EXPECT_LE(j["counts"]["virtual_lights"].get<long>(), 5 * 220);
+    EXPECT_EQ(vsl::read_exr(exr).count_nonfinite(), 0u);
+  }
+  r = run_vsl("render cornell-glossy --method vsl-progressive --spp 100000 --time-limit 1" + small + " -o " + exr +
+              " --stats " + stats);
+  ASSERT_EQ(r.status, 0) << r.output;
+  {
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_GE(j["progressive"]["passes"].get<int>(), 1);
+    EXPECT_LT(j["progressive"]["passes"].get<int>(), 100000);
+  }
+  const std::string ie = path("int.exr"), is = path("int.json");
+  const std::string cmd = "sh -c \"'" VSL_BINARY "' render cornell-glossy --method vsl-progressive --spp 100000" +
+                          small + " -o " + ie + " --stats " + is +
+                          " & pid=\\$!; sleep 3; kill -INT \\$pid; wait \\$pid\"";
+  const int st = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(st), 0);
+  std::ifstream in(is);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["progressive"]["interrupted"].get<bool>());
+  EXPECT_GT(j["progressive"]["passes"].get<int>(), 0);
+  EXPECT_EQ(vsl::read_exr(ie).width, 16);
+}
 
 // A flag works where its command's help lists it, and is refused elsewhere
 // (it would otherwise be accepted and silently ignored).

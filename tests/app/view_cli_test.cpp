@@ -29,7 +29,8 @@ TEST(ViewCli, OneFrameIsTheHeadlessRender) {
   test::TempDir dir;
   auto v = run_view(std::string(kSettings) + " --frames 1 --quiet --screenshot " + (dir / "view.exr"));
   ASSERT_EQ(v.status, 0) << v.output;
-  auto r = run_vsl(std::string("render ") + kSettings + " --quiet -o " + (dir / "render.exr"));
+  // The viewer's first batch is pass 0 of a progressive render.
+  auto r = run_vsl(std::string("render ") + kSettings + " --method vsl-progressive --quiet -o " + (dir / "render.exr"));
   ASSERT_EQ(r.status, 0) << r.output;
   const Image a = read_exr(dir / "view.exr"), b = read_exr(dir / "render.exr");
   ASSERT_EQ(a.width, 96);
@@ -50,7 +51,7 @@ TEST(ViewCli, EnvironmentFrameIsTheHeadlessRender) {
       std::string("'") + VSL_TEST_DATA + "/textured.gltf' --res 64x48 --lights 500 --sky 0.3,0.5,0.8 --quiet";
   auto v = run_view(settings + " --frames 1 --screenshot " + (dir / "view.exr"));
   ASSERT_EQ(v.status, 0) << v.output;
-  auto r = run_vsl("render " + settings + " -o " + (dir / "render.exr"));
+  auto r = run_vsl("render " + settings + " --method vsl-progressive -o " + (dir / "render.exr"));
   ASSERT_EQ(r.status, 0) << r.output;
   const Image a = read_exr(dir / "view.exr"), b = read_exr(dir / "render.exr");
   EXPECT_LT(compare_images(a, b).relmse, 1e-6);
@@ -60,22 +61,24 @@ TEST(ViewCli, EnvironmentFrameIsTheHeadlessRender) {
   EXPECT_NEAR(corner[2], 0.8f, 1e-4f);
 }
 
-TEST(ViewCli, AccumulatedFramesApproachTheConvergedRender) {
+// The viewer's batches at rest are a progressive render's passes: its mean
+// after 6 frames is `vsl render --method vsl-progressive --spp 6` (whose
+// convergence tests/render/progressive_test.cpp measures), not one frame.
+TEST(ViewCli, AccumulatedFramesAreTheProgressiveRender) {
   ASSERT_TRUE(have_xvfb());
   test::TempDir dir;
   auto v = run_view(std::string(kSettings) + " --frames 6 --quiet --screenshot " + (dir / "mean.exr") + " --stats " +
                     (dir / "view.json"));
   ASSERT_EQ(v.status, 0) << v.output;
-  ASSERT_EQ(run_vsl(std::string("render ") + kSettings + " --quiet -o " + (dir / "one.exr")).status, 0);
-  // The converged view: 10x the columns, more lights, another seed.
-  ASSERT_EQ(run_vsl("render cornell-glossy --res 96x72 --lights 20000 --rows 300 --cols 1000 --seed 9 --quiet -o " +
-                    (dir / "ref.exr"))
+  ASSERT_EQ(run_vsl(std::string("render ") + kSettings + " --method vsl-progressive --spp 6 --quiet -o " +
+                    (dir / "progressive.exr"))
                 .status,
             0);
-  const Image ref = read_exr(dir / "ref.exr");
-  const double e_one = compare_images(read_exr(dir / "one.exr"), ref).relmse;
-  const double e_mean = compare_images(read_exr(dir / "mean.exr"), ref).relmse;
-  EXPECT_LT(e_mean, 0.8 * e_one) << "one frame " << e_one << ", mean of 6 " << e_mean;
+  ASSERT_EQ(run_vsl(std::string("render ") + kSettings + " --quiet -o " + (dir / "one.exr")).status, 0);
+  const Image mean = read_exr(dir / "mean.exr");
+  const Metrics same = compare_images(mean, read_exr(dir / "progressive.exr"));
+  EXPECT_LT(same.rmse, 1e-6) << "viewer mean against vsl-progressive";
+  EXPECT_GT(compare_images(mean, read_exr(dir / "one.exr")).rmse, 1e-3);
   std::ifstream in(dir / "view.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["frames"].get<int>(), 6);
@@ -98,7 +101,8 @@ TEST(ViewCli, PrintedCameraReproducesTheViewWithRender) {
   ASSERT_NE(at, std::string::npos) << v.output;
   const std::string line = v.output.substr(at, v.output.find('\n', at) - at);
   const std::string flags = line.substr(std::string("vsl render cornell-glossy ").size());
-  auto r = run_vsl(std::string("render ") + kSettings + " " + flags + " --quiet -o " + (dir / "render.exr"));
+  auto r = run_vsl(std::string("render ") + kSettings + " " + flags + " --method vsl-progressive --quiet -o " +
+                   (dir / "render.exr"));
   ASSERT_EQ(r.status, 0) << line << "\n" << r.output;
   const Metrics moved = compare_images(read_exr(dir / "view.exr"), read_exr(dir / "render.exr"));
   EXPECT_LT(moved.relmse, 1e-5) << line;

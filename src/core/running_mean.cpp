@@ -1,4 +1,4 @@
-#include "view/progressive.h"
+#include "core/running_mean.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,15 +11,15 @@ namespace {
 double luminance(double r, double g, double b) { return 0.2126 * r + 0.7152 * g + 0.0722 * b; }
 }  // namespace
 
-void Progressive::reset(int width, int height) {
+void RunningMean::reset(int width, int height) {
   w_ = width, h_ = height, n_ = 0;
   error_ = -1.0;
   sum_.assign(std::size_t(width) * height * 3, 0.0);
   lum_sq_.assign(std::size_t(width) * height, 0.0);
 }
 
-void Progressive::add(const Image& img) {
-  if (img.width != w_ || img.height != h_) fail("view: a ", img.width, "x", img.height, " render for a ", w_, "x", h_, " mean");
+void RunningMean::add(const Image& img) {
+  if (img.width != w_ || img.height != h_) fail("running mean: a ", img.width, "x", img.height, " render for a ", w_, "x", h_, " mean");
   for (std::size_t i = 0; i < lum_sq_.size(); ++i) {
     const float* p = img.rgba.data() + 4 * i;
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;  // counted by --check
@@ -31,7 +31,7 @@ void Progressive::add(const Image& img) {
   error_ = estimate();
 }
 
-Image Progressive::mean() const {
+Image RunningMean::mean() const {
   Image out(w_, h_);
   const double inv = n_ > 0 ? 1.0 / n_ : 0.0;
   for (std::size_t i = 0; i < lum_sq_.size(); ++i) {
@@ -41,7 +41,7 @@ Image Progressive::mean() const {
   return out;
 }
 
-double Progressive::estimate() const {
+double RunningMean::estimate() const {
   if (n_ < 4) return -1.0;  // fewer samples say little about heavy-tailed noise
   // The median over pixels: a typical pixel's error, not the rare column
   // spike's (whose variance estimate jumps as it arrives). The floor keeps

@@ -1,5 +1,5 @@
-// The viewer's running mean over independent renders (new light sets and
-// clusterings), and how far it has converged: the standard error of each
+// The running mean of a progressive render's passes (vsl-progressive, the
+// viewer's batches), and how far it has converged: the standard error of each
 // pixel's mean luminance relative to that mean, the median over the image.
 #pragma once
 
@@ -9,7 +9,7 @@
 
 namespace vsl {
 
-class Progressive {
+class RunningMean {
  public:
   void reset(int width, int height);
   void add(const Image& img);  // must match the size of the last reset
