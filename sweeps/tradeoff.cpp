@@ -11,7 +11,9 @@
 //
 //   vsl-tradeoff SCENE [--res N] [--ref-spp N] [--out DIR] [--seeds S]
 // writes DIR/tradeoff-SCENE.csv and caches DIR/reference-SCENE-N-SPP.exr.
+#include <algorithm>
 #include <chrono>
+#include <thread>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -19,9 +21,11 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/cpu_calibration.h"
 #include "core/error.h"
 #include "core/image.h"
 #include "core/metrics.h"
+#include "gpu/calibration.h"
 #include "gpu/context.h"
 #include "host/path_tracer.h"
 #include "render/many_light.h"
@@ -41,7 +45,7 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 struct Row {
   std::string method, label;
   std::uint64_t lights = 0;
-  int cols = 0, spp = 0;
+  int cols = 0, spp = 0, rows = 300;
   float clamp = 0, radius_scale = 1, vsl_samples = 1;
   int seed = 1;
   double seconds = 0;
@@ -121,6 +125,12 @@ int main(int argc, char** argv) {
     ContextOptions co;
     co.quiet = true;
     Context ctx(co);
+    // The machine's units (the budget's cost model is fitted in them,
+    // render/budget.h): the median of three calibration runs each, first.
+    std::vector<double> gpu_ns;
+    for (int i = 0; i < 3; ++i) gpu_ns.push_back(run_calibration(ctx).ns_per_sample);
+    std::sort(gpu_ns.begin(), gpu_ns.end());
+    const double cpu_ns = run_cpu_calibration().ns_per_sample;
     struct Knobs {
       Method method;
       std::uint64_t lights;
@@ -213,12 +223,13 @@ int main(int argc, char** argv) {
         renderer.render(rs, hooks);
       }
 
-    std::string csv = "scene,method,label,lights,cols,spp,clamp,radius_scale,vsl_samples,seed,seconds,relmse,rmse,smape,"
-                      "luminance_ratio,device\n";
+    std::string csv = "scene,method,label,lights,cols,rows,spp,clamp,radius_scale,vsl_samples,seed,seconds,relmse,rmse,"
+                      "smape,luminance_ratio,pixels,triangles,gpu_calibration_ns,cpu_calibration_ns,threads,device\n";
     for (const Row& r : rows)
-      csv += cat(stem, ",", r.method, ",\"", r.label, "\",", r.lights, ",", r.cols, ",", r.spp, ",", r.clamp, ",",
-                 r.radius_scale, ",", r.vsl_samples, ",", r.seed, ",", r.seconds, ",", r.m.relmse, ",", r.m.rmse, ",",
-                 r.m.smape, ",", r.m.luminance_ratio, ",\"", ctx.device_name(), "\"\n");
+      csv += cat(stem, ",", r.method, ",\"", r.label, "\",", r.lights, ",", r.cols, ",", r.rows, ",", r.spp, ",", r.clamp,
+                 ",", r.radius_scale, ",", r.vsl_samples, ",", r.seed, ",", r.seconds, ",", r.m.relmse, ",", r.m.rmse, ",",
+                 r.m.smape, ",", r.m.luminance_ratio, ",", res * res, ",", scene.triangle_count(), ",", gpu_ns[1], ",",
+                 cpu_ns, ",", std::thread::hardware_concurrency(), ",\"", ctx.device_name(), "\"\n");
     const std::string csv_path = cat(out_dir, "/tradeoff-", stem, ".csv");
     AtomicFile f(csv_path);
     f.write(csv.data(), csv.size());

@@ -20,4 +20,11 @@ add_dependencies(vsl_tests vsl)
 set(VSL_TEST_VALIDATION sync CACHE STRING "VSL_VALIDATION for the tests: 1 (core) or sync")
 gtest_discover_tests(vsl_tests
   DISCOVERY_TIMEOUT 60
+  TEST_FILTER "-BudgetCli.*"
   PROPERTIES ENVIRONMENT "VSL_VALIDATION=${VSL_TEST_VALIDATION}")
+# --budget's tests compare runs given equal wall time: alone on the machine,
+# so that another test's load does not decide them.
+gtest_discover_tests(vsl_tests
+  DISCOVERY_TIMEOUT 60
+  TEST_FILTER "BudgetCli.*"
+  PROPERTIES ENVIRONMENT "VSL_VALIDATION=${VSL_TEST_VALIDATION}" RUN_SERIAL TRUE)

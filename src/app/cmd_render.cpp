@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <csignal>
 #include <optional>
@@ -16,6 +18,7 @@
 #include "gpu/context.h"
 #include "host/path_tracer.h"
 #include "host/ray_scene.h"
+#include "render/budget.h"
 #include "render/many_light.h"
 #include "render/path_tracer_settings.h"
 #include "scene/builtin.h"
@@ -43,12 +46,17 @@ std::atomic<bool> g_interrupted{false};
 
 extern "C" void on_interrupt(int) { g_interrupted.store(true); }
 
-RenderResult run_progressive(const Options& o, Renderer& renderer, const Metadata& meta) {
-  const RenderSettings& rs = o.render;
+RenderResult run_progressive(const Options& o, const RenderSettings& rs, Renderer& renderer, const Metadata& meta,
+                             Clock::time_point start) {
   RenderHooks hooks;
   hooks.stop = &g_interrupted;
-  Progress progress("render: pass", rs.spp, rs.quiet);
-  hooks.on_progress = [&](int passes, int) { progress.update(passes); };
+  // A budget's passes are open-ended: its progress is in seconds of it.
+  const bool budget = o.budget > 0.0;
+  Progress progress(budget ? "render: seconds of the budget" : "render: pass",
+                    budget ? int(std::ceil(o.budget)) : rs.spp, rs.quiet);
+  hooks.on_progress = [&](int passes, int) {
+    progress.update(budget ? std::min(int(seconds_since(start)), int(std::ceil(o.budget))) : passes);
+  };
   hooks.on_checkpoint = [&](const Image& img, int passes) {
     Metadata m = meta;
     m.push_back({"vsl:passes", std::to_string(passes)});
@@ -76,8 +84,8 @@ int validation_status(int messages) {
 int cmd_render(const Options& o) {
   const auto t0 = Clock::now();
   // Installed first, so an early Ctrl-C is not lost either.
-  const bool progressive = is_progressive(o.render.method);
-  if (progressive) std::signal(SIGINT, on_interrupt);
+  const bool budget = o.budget > 0.0;
+  if (budget || is_progressive(o.render.method)) std::signal(SIGINT, on_interrupt);
   // Refuse unwritable outputs before any work is done.
   check_writable(o.exr);
   check_writable(o.png);
@@ -86,29 +94,38 @@ int cmd_render(const Options& o) {
   Scene scene = load_for_command(o);
   const double t_load = seconds_since(t0);
 
-  const bool cpu = o.render.method == Method::Pt;
   std::optional<Context> ctx;
-  if (!cpu) {
-    ctx.emplace(context_options(o));
+  if (budget || o.render.method != Method::Pt) ctx.emplace(context_options(o));
+  Renderer renderer(ctx ? &*ctx : nullptr, scene);
+  // --budget: plan, then run the choice (its time limit is what is left).
+  RenderSettings rs = o.render;
+  std::optional<BudgetPlan> plan;
+  if (budget) {
+    // Writing the outputs comes after the last pass: kept out of the budget.
+    const double margin = 0.02 * o.budget + 2e-7 * double(rs.width) * rs.height;
+    plan = plan_budget(renderer, &*ctx, scene, o.render, o.budget - seconds_since(t0) - margin);
+    rs = plan->settings;
+    if (!rs.quiet) std::fprintf(stderr, "vsl: %s\n", describe(*plan).c_str());
   }
-  const std::string device =
-      cpu ? cat("CPU (Embree, ", std::thread::hardware_concurrency(), " threads)") : ctx->device_name();
-  if (!o.render.quiet)
+  const bool progressive = is_progressive(rs.method);
+  const bool cpu = rs.method == Method::Pt;
+  const std::string device = cpu ? cat("CPU (Embree, ", std::thread::hardware_concurrency(), " threads)")
+                                 : ctx->device_name();
+  if (!rs.quiet)
     std::fprintf(stderr, "vsl: %s: %zu triangles, %zu punctual lights, method %s on %s\n", o.scene.c_str(),
-                 scene.triangle_count(), scene.lights.size(), method_name(o.render.method), device.c_str());
+                 scene.triangle_count(), scene.lights.size(), method_name(rs.method), device.c_str());
 
   Metadata meta = {{"vsl:scene", o.scene},
                    {"vsl:command", joined_args(o)},
                    {"vsl:device", device},
                    {"vsl:gitRevision", VSL_GIT_REVISION}};
   const auto t1 = Clock::now();
-  Renderer renderer(ctx ? &*ctx : nullptr, scene);
   RenderResult r;
   if (progressive) {
-    r = run_progressive(o, renderer, meta);
-    if (o.render.check && cpu) r.stats.nonfinite.emplace_back("path_trace", r.image.count_nonfinite());
+    r = run_progressive(o, rs, renderer, meta, t0);
+    if (rs.check && cpu) r.stats.nonfinite.emplace_back("path_trace", r.image.count_nonfinite());
   } else {
-    r = renderer.render(o.render);
+    r = renderer.render(rs);
   }
   const RenderStats::PathTracer& pt = r.stats.path_tracer;
   const double t_render = seconds_since(t1);
@@ -128,7 +145,6 @@ int cmd_render(const Options& o) {
     j["device"] = device;
     j["git_revision"] = VSL_GIT_REVISION;
     j["resolution"] = {{"width", o.render.width}, {"height", o.render.height}};
-    const RenderSettings& rs = o.render;
     j["settings"] = {{"method", method_name(rs.method)},
                      {"spp", rs.spp},
                      {"seed", rs.seed},
@@ -178,6 +194,22 @@ int cmd_render(const Options& o) {
                           {"rays_per_second", pt.seconds > 0.0 ? double(pt.rays) / pt.seconds : 0.0},
                           {"threads", pt.threads},
                           {"interrupted", g_interrupted.load()}};
+    if (plan) {
+      nlohmann::json cands = nlohmann::json::array();
+      for (const BudgetCandidate& c : plan->candidates)
+        cands.push_back({{"name", c.name},
+                         {"pass_seconds", c.pass_seconds},
+                         {"passes", c.passes},
+                         {"relmse", std::isfinite(c.relmse) ? nlohmann::json(c.relmse) : nlohmann::json(nullptr)}});
+      j["budget"] = {{"seconds", o.budget},
+                     {"chosen", plan->candidates[std::size_t(plan->chosen)].name},
+                     {"method", method_name(rs.method)},
+                     {"candidates", cands},
+                     {"planning_seconds", plan->pilot_seconds},
+                     {"pt_pass_variance", plan->pt_pass_variance},
+                     {"gpu_calibration_ns", plan->gpu_calibration_ns},
+                     {"cpu_calibration_ns", plan->cpu_calibration_ns}};
+    }
     if (rs.method == Method::VslProgressive) {
       const RenderStats::Progressive& p = r.stats.progressive;
       j["progressive"] = {{"passes", p.passes},

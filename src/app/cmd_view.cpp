@@ -21,6 +21,7 @@ int cmd_view(const Options& o) {
   c.screenshot = o.screenshot;
   c.camera_path = o.camera_path;
   c.window_shot = o.window_shot;
+  c.budget = o.budget;
   c.context = context_options(o);
   if (!o.stats.empty()) check_writable(o.stats);
   const ViewerResult r = run_viewer(c);
@@ -38,6 +39,7 @@ int cmd_view(const Options& o) {
     for (const auto& p : r.convergence)
       conv.push_back({{"batches", p.batches}, {"seconds", p.seconds}, {"relative_error", p.relative_error}});
     j["convergence"] = conv;
+    if (o.budget > 0.0) j["budget"] = {{"seconds", o.budget}, {"chosen", r.budget_choice}};
     write_text_file(o.stats, j.dump(2) + "\n");
   }
   if (!o.render.quiet)

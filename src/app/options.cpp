@@ -151,7 +151,7 @@ std::string usage(const std::string& command) {
         "  --radius-k K         VSL radius from the K-th nearest light (default 10)\n"
         "  --radius-scale S     VSL radius = S * that distance (default 2)\n"
         "  --radius-alpha A     vsl-progressive: radius reduction, r_i^2 = r_(i-1)^2\n"
-        "                       (i + A) / (i + 1); 1 keeps the radius (default 0.5)\n"
+        "                       (i + A) / (i + 1); 1 keeps the radius (default 2/3)\n"
         "  --vsl-samples M      multiplier of the VSL sample count (default 1)\n"
         "  --vsl-crease on|off  the authors' crease normalisation of the VSL (default on)\n"
         "  --clamp X            vpl-clamped: largest RGB contribution per light (default 0.01)\n"
@@ -162,7 +162,12 @@ std::string usage(const std::string& command) {
         "                       vsl-progressive: passes, one sample each)\n"
         "  --time-limit T       pt, vsl-progressive: stop after T seconds (at a whole pass)\n"
         "  --checkpoint K       pt, vsl-progressive: write the outputs every K passes\n"
+        "  --budget T           choose the method and its settings for the lowest\n"
+        "                       expected error in T seconds on this machine, and\n"
+        "                       end within them (prints the choice; --stats: budget)\n"
         "  --seed S             random seed (default 1)\n"
+        "  --pixel-centres      every sample at its pixel's centre, no jitter (to compare\n"
+        "                       with centre-sampled references pixel for pixel)\n"
         "  --area-samples M     direct: point samples over the area lights (default 64)\n"
         "  --shadow-res P       shadow-map resolution (default 512 direct, 256 virtual lights)\n"
         "  --shadow-cull on|off draw only the triangle clusters each shadow view sees (default on)\n"
@@ -226,7 +231,12 @@ std::string usage(const std::string& command) {
         "  neighbours, and prints a summary (power per bounce, radii).\n"
         "\n"
         "  --lights N           target number of virtual lights (default 10000)\n"
+        "  --budget T           choose the method and its settings for the lowest\n"
+        "                       expected error in T seconds on this machine, and\n"
+        "                       end within them (prints the choice; --stats: budget)\n"
         "  --seed S             random seed (default 1)\n"
+        "  --pixel-centres      every sample at its pixel's centre, no jitter (to compare\n"
+        "                       with centre-sampled references pixel for pixel)\n"
         "  --radius-k K         radius from the K-th nearest light (default 10)\n"
         "  --radius-scale S     radius = S * that distance (default 2)\n"
         "  --radius-constant F  constant radius F * scene bounding radius instead\n"
@@ -351,8 +361,10 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--vsl-crease") r.vsl_crease = parse_switch(a, value());
     else if (a == "--clamp") r.clamp = parse_float(a, value(), 1e-12, 1e12);
     else if (a == "--indirect-only") r.indirect_only = true;
+    else if (a == "--pixel-centres") r.pixel_centres = true;
     else if (a == "--max-depth") r.max_depth = int(parse_int(a, value(), 1, 1024));
     else if (a == "--time-limit") r.time_limit = parse_float(a, value(), 1e-3, 1e7);
+    else if (a == "--budget") o.budget = parse_double(a, value(), 0.1, 1e6);
     else if (a == "--checkpoint") r.checkpoint = int(parse_int(a, value(), 1, 1 << 24));
     else if (a == "--exposure") o.exposure = parse_float(a, value(), -64.0, 64.0);
     else if (a == "--validate") o.validate = true;
@@ -395,6 +407,9 @@ Options parse_options(int argc, const char* const* argv) {
     if (!takes_flag(o.command, flag))
       fail(flag, " does not apply to 'vsl ", o.command, "' (see 'vsl help ", o.command, "')");
   if (!o.env.empty() && o.sky) fail("--env and --sky: choose one environment");
+  if (o.budget > 0.0)
+    for (const char* f : {"--method", "--spp", "--time-limit", "--lights", "--rows", "--cols"})
+      if (o.given.count(f)) fail("--budget chooses the method and its settings: drop ", f);
   r.lights = o.lights;
   r.radius_k = o.radius_k;
   r.radius_scale = o.radius_scale;

@@ -23,6 +23,7 @@ struct Options {
   std::string stats;    // --stats
   std::string device;   // --device NAME|INDEX
   float exposure = 0.0f;
+  double budget = 0.0;  // render --budget: seconds for the whole run; 0 = off
   bool validate = false;
   bool help = false;
   RenderSettings render;

@@ -3,7 +3,7 @@
 // they measure; host cases use Google Benchmark's wall clock.
 #pragma once
 
-#include "bench/calibration.h"
+#include "gpu/calibration.h"
 #include "gpu/context.h"
 
 namespace vsl {

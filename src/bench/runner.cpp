@@ -9,7 +9,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "bench/calibration.h"
+#include "gpu/calibration.h"
 #include "bench/cases.h"
 #include "core/error.h"
 #include "core/image.h"

@@ -237,11 +237,14 @@ PathTraceResult path_trace(const Scene& scene, const RayScene& rays, const PathT
   PathTraceResult out;
   out.threads = tbb::this_task_arena::max_concurrency();
   const int total = std::max(1, opt.spp);
+  // When the last pass began: time_limit_fits predicts the next from it.
+  double t_last = std::chrono::duration<double>(Clock::now() - t0).count();
   for (int pass = 0; pass < total; ++pass) {
     if (opt.stop && opt.stop->load()) break;
-    if (opt.time_limit > 0.0 && pass > 0 &&
-        std::chrono::duration<double>(Clock::now() - t0).count() >= opt.time_limit)
+    const double t_pass = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (opt.time_limit > 0.0 && pass > 0 && t_pass + (opt.time_limit_fits ? t_pass - t_last : 0.0) >= opt.time_limit)
       break;
+    t_last = t_pass;
     // The raster path's jitter: the pixel centre for one sample, else R2.
     const glm::vec2 j = opt.pixel_positions > 0
                             ? pixel_jitter(uint32_t(pass % opt.pixel_positions), uint32_t(opt.pixel_positions), opt.seed)

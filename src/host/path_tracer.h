@@ -24,6 +24,9 @@ struct PathTracerOptions {
   int max_depth = 32;         // bounces; Russian roulette ends most paths long before
   bool indirect_only = false; // only light that reflected at least once before the first hit
   double time_limit = 0.0;    // seconds; 0 = none
+  // Stop before a pass that the mean pass so far says would end past the
+  // limit, not after the limit (--budget: the run ends within it).
+  bool time_limit_fits = false;
   int checkpoint = 0;         // call on_checkpoint every this many passes; 0 = never
   std::function<void(const Image&, int passes)> on_checkpoint;
   std::function<void(int passes, int total)> on_progress;

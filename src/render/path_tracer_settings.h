@@ -18,6 +18,8 @@ inline PathTracerOptions path_tracer_options(const RenderSettings& s) {
   o.indirect_only = s.indirect_only;
   o.max_depth = s.max_depth;
   o.time_limit = s.time_limit;
+  o.time_limit_fits = s.time_limit_fits;
+  if (s.pixel_centres) o.pixel_positions = 1;
   o.checkpoint = s.checkpoint;
   return o;
 }

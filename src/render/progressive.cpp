@@ -33,7 +33,7 @@ RenderSettings progressive_pass(const RenderSettings& base, int pass) {
   s.seed = base.seed + std::uint64_t(pass);
   s.cluster_seed = base.cluster_seed + std::uint64_t(pass);
   s.radius_scale = float(double(base.radius_scale) * progressive_radius_factor(pass, base.radius_alpha));
-  s.jitter_pass = base.pixel_centres ? -1 : pass;
+  s.jitter_pass = pass;
   s.time_limit = 0.0, s.checkpoint = 0;
   return s;
 }
@@ -49,10 +49,15 @@ RenderResult render_progressive(Renderer& renderer, const RenderSettings& s, con
   RunningMean mean;
   mean.reset(s.width, s.height);
   RenderResult out;
+  // time_limit_fits: the next pass is predicted to take as long as the last
+  // (the first also compiles pipelines).
+  double last_pass = 0.0;
   for (int pass = 0; pass < s.spp; ++pass) {
-    if (pass > 0 && s.time_limit > 0.0 && elapsed() >= s.time_limit) break;
+    if (pass > 0 && s.time_limit > 0.0 && elapsed() + (s.time_limit_fits ? last_pass : 0.0) >= s.time_limit) break;
     if (pass > 0 && hooks.stop && hooks.stop->load()) break;
+    const double pass_start = elapsed();
     RenderResult r = renderer.render(progressive_pass(one, pass));
+    last_pass = elapsed() - pass_start;
     mean.add(r.image);
     add_seconds(out.stats.stage_seconds, r.stats.stage_seconds);
     add_seconds(out.stats.host_seconds, r.stats.host_seconds);

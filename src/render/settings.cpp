@@ -19,6 +19,7 @@ const char* method_name(Method m) {
 }
 
 glm::vec2 gbuffer_jitter(const RenderSettings& s, int sample) {
+  if (s.pixel_centres) return glm::vec2(0.5f);
   if (s.jitter_pass < 0) return pixel_jitter(uint32_t(sample), uint32_t(s.spp), s.seed);
   const std::uint64_t index = std::uint64_t(s.jitter_pass) * std::uint64_t(s.spp) + std::uint64_t(sample);
   return pixel_jitter(uint32_t(index), UINT32_MAX, 0);

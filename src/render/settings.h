@@ -56,18 +56,23 @@ struct RenderSettings {
   // --time-limit seconds pass first; --checkpoint K writes every K passes.
   double time_limit = 0.0;
   int checkpoint = 0;
+  // Stop before a pass that the mean pass so far says would end past
+  // time_limit, instead of after it (--budget).
+  bool time_limit_fits = false;
   // vsl-progressive: pass i's radii are r_i^2 = r_{i-1}^2 (i + alpha) / (i + 1)
-  // (render/progressive.h); 1 keeps them. 1/2, not SPPM's 2/3: the VSL's
-  // bias falls as r, not r^2 (render/progressive.h, docs/tradeoff.md).
-  float radius_alpha = 0.5f;
+  // (render/progressive.h); 1 keeps them. 2/3 as pbrt-v4's SPPM: 1/2 was
+  // better on cornell-glossy, where the radius bias dominates, and worse on
+  // the glossier tableau, where each pass's variance grew faster than the
+  // mean averaged it (README, Methods).
+  float radius_alpha = 2.0f / 3.0f;
   // A progressive pass's G-buffer samples: numbers jitter_pass * spp + k of
   // one fixed sequence (the same for every seed), so that the passes
   // stratify the pixel together and two progressive renders of as many
   // passes sample the same positions. -1: the render's own (pixel centres
   // at --spp 1).
   int jitter_pass = -1;
-  // Progressive passes at the pixel centres (the sweeps compare with
-  // centre-sampled references pixel for pixel).
+  // --pixel-centres: every sample of every method at the pixel centre (the
+  // sweeps compare with centre-sampled references pixel for pixel).
   bool pixel_centres = false;
   int width = 512;
   int height = 512;

@@ -25,6 +25,7 @@ class FrameSource {
   const Scene& scene() const { return scene_; }
   void set_camera(const Camera& c);
   Image render(const RenderSettings& s, RenderStats& stats);
+  Renderer& renderer() { return *renderer_; }
 
  private:
   Context& ctx_;

@@ -12,7 +12,7 @@ bool slider_count(const char* label, int& v, int lo, int hi) {
 
 }  // namespace
 
-bool draw_panel(RenderSettings& s, float& exposure, const PanelInfo& info) {
+bool draw_panel(RenderSettings& s, float& exposure, float& budget, const PanelInfo& info) {
   bool changed = false;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.8f);
@@ -48,6 +48,10 @@ bool draw_panel(RenderSettings& s, float& exposure, const PanelInfo& info) {
   }
   if (s.method != Method::Direct) changed |= ImGui::Checkbox("indirect only", &s.indirect_only);
   ImGui::SliderFloat("exposure", &exposure, -10.0f, 10.0f, "%.1f EV");  // display only: no restart
+  // The model chooses the method and its settings for this many seconds at rest (render/budget.h).
+  changed |= ImGui::SliderFloat("budget (s)", &budget, 0.0f, 600.0f, budget > 0.0f ? "%.0f" : "off",
+                                ImGuiSliderFlags_Logarithmic);
+  if (budget > 0.0f && !info.budget_choice.empty()) ImGui::TextWrapped("%s", info.budget_choice.c_str());
 
   ImGui::Separator();
   ImGui::Text("%s  %dx%d%s", info.device.c_str(), info.width, info.height, info.preview ? "  (preview)" : "");

@@ -17,9 +17,11 @@ struct PanelInfo {
   int width = 0, height = 0;     // of the shown image
   std::string device;
   std::string message;           // the last reload error, or a screenshot path
+  std::string budget_choice;     // what --budget chose for this accumulation
 };
 
 // Returns true when a setting changed (the accumulation restarts).
-bool draw_panel(RenderSettings& settings, float& exposure, const PanelInfo& info);
+// budget: seconds of refinement at rest (0 = no limit, the method as set).
+bool draw_panel(RenderSettings& settings, float& exposure, float& budget, const PanelInfo& info);
 
 }  // namespace vsl

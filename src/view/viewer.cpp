@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -21,6 +22,7 @@
 #include "view/panel.h"
 #include "view/presenter.h"
 #include "core/running_mean.h"
+#include "render/budget.h"
 #include "render/progressive.h"
 #include "view/script.h"
 #include "view/window.h"
@@ -82,6 +84,8 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
     // are progressive_pass's passes): one name for both in its menu.
     if (settings.method == Method::VslProgressive) settings.method = Method::Vsl;
     float exposure = cfg.exposure;
+    float budget = float(cfg.budget);
+    std::optional<RenderSettings> chosen;  // --budget's choice for this accumulation
     RunningMean progressive;
     Image shown;
     RenderStats stats;
@@ -126,7 +130,7 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
       info.stats = &stats;
       info.batches = progressive.count();
       info.relative_error = progressive.relative_error();
-      if (draw_panel(settings, exposure, info)) restart = true;
+      if (draw_panel(settings, exposure, budget, info)) restart = true;
       gui.end_frame();
 
       if (uint32_t(fb_w) != presenter.extent().width || uint32_t(fb_h) != presenter.extent().height) {
@@ -142,17 +146,33 @@ ViewerResult run_viewer(const ViewerConfig& cfg) {
         progressive.reset(full.width, full.height);
         result.convergence.clear();
         accumulation_seconds = 0.0;
+        chosen.reset();
       }
       const auto t_render = Clock::now();
       if (moved) {
         shown = renderer.render(preview_settings(full), stats);
         preview_times.push_back(seconds_since(t_render));
         info.preview = true;
+      } else if (budget > 0.0f && chosen && accumulation_seconds + batch_times.back() > budget) {
+        // The budget is spent: show the mean, render nothing more.
+        glfwWaitEventsTimeout(0.05);
       } else {
+        if (budget > 0.0f && !chosen) {
+          try {
+            const BudgetPlan plan = plan_budget(renderer.renderer(), &ctx, renderer.scene(), full, budget);
+            chosen = plan.settings;
+            chosen->spp = 1, chosen->time_limit = 0.0;
+            info.budget_choice = result.budget_choice = describe(plan);
+          } catch (const Error& e) {  // a budget too short to plan in: the settings as set, still stopped at it
+            chosen = full;
+            info.budget_choice = result.budget_choice = e.what();
+          }
+        }
         // Batch k is pass k of a progressive render: its own light set,
         // clustering and pixel jitter, and for VSL a radius that shrinks, so
         // that the mean converges to the unbiased image.
-        progressive.add(renderer.render(progressive_pass(full, progressive.count()), stats));
+        const RenderSettings& pass = chosen ? *chosen : full;
+        progressive.add(renderer.render(progressive_pass(pass, progressive.count()), stats));
         batch_times.push_back(seconds_since(t_render));
         accumulation_seconds += batch_times.back();
         result.convergence.push_back({progressive.count(), accumulation_seconds, progressive.relative_error()});

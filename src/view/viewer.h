@@ -22,6 +22,7 @@ struct ViewerConfig {
   std::string screenshot;               // written on exit when set
   std::string window_shot;              // PNG of the last frame's window, panel included (with frames)
   std::string camera_path;              // scripted actions, one per frame
+  double budget = 0.0;                  // --budget: seconds of refinement at rest, the model's choice; 0 = off
   ContextOptions context;  // device and validation; the viewer adds its window's needs
 };
 
@@ -33,6 +34,7 @@ struct ViewerResult {
   double median_batch_seconds = 0.0;
   double relative_error = -1.0;
   int validation_messages = 0;
+  std::string budget_choice;       // the last accumulation's, with --budget
   struct Point {
     int batches;
     double seconds;         // since the accumulation last restarted

@@ -290,7 +290,7 @@ TEST_F(Cli, PathTracerPassesTimeLimitCheckpointsAndInterrupt) {
 TEST_F(Cli, ProgressiveVslPassesTimeLimitCheckpointsAndInterrupt) {
   const std::string exr = path("p.exr"), stats = path("p.json");
   const std::string small = " --res 16x16 --lights 200 --rows 16 --cols 16 --quiet";
-  auto r = run_vsl("render cornell-glossy --method vsl-progressive --spp 5 --checkpoint 2" + small + " -o " + exr +
+  auto r = run_vsl("render cornell-glossy --method vsl-progressive --spp 5 --checkpoint 2 --radius-alpha 0.5" + small + " -o " + exr +
                    " --stats " + stats);
   ASSERT_EQ(r.status, 0) << r.output;
   {

@@ -89,6 +89,27 @@ TEST(ViewCli, AccumulatedFramesAreTheProgressiveRender) {
   EXPECT_LT(err, 1.0);
 }
 
+// --budget in the viewer: the model chooses once per accumulation, and the
+// refinement stops when the budget is spent (the later frames add nothing).
+TEST(ViewCli, BudgetChoosesAndStopsRefining) {
+  ASSERT_TRUE(have_xvfb());
+  test::TempDir dir;
+  // Frames outlast the budget whatever the choice (a path-traced frame here
+  // takes milliseconds, a VSL pass a fraction of a second).
+  auto v = run_view("cornell-glossy --res 64x48 --budget 1 --frames 300 --quiet --stats " + (dir / "view.json"));
+  ASSERT_EQ(v.status, 0) << v.output;
+  std::ifstream in(dir / "view.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_NE(j["budget"]["chosen"].get<std::string>().find("budget: "), std::string::npos);
+  const int batches = j["batches"].get<int>();
+  EXPECT_GE(batches, 1);
+  EXPECT_LT(batches, 300);
+  // Each batch began within the budget.
+  const auto& conv = j["convergence"];
+  ASSERT_EQ(int(conv.size()), batches);
+  if (batches > 1) EXPECT_LE(conv[batches - 2]["seconds"].get<double>(), 1.0);
+}
+
 TEST(ViewCli, PrintedCameraReproducesTheViewWithRender) {
   ASSERT_TRUE(have_xvfb());
   test::TempDir dir;

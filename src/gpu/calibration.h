@@ -16,6 +16,7 @@ struct Calibration {
   double gflops = 0.0;         // of the FMA part, 288 FLOP per sample
   double seconds = 0.0;        // GPU time of the dispatch
   std::uint64_t samples = 0;
+  bool wall_clock = false;     // timestamps implausible: timed on the host instead
 };
 
 // One dispatch of `invocations` x `samples_each`.

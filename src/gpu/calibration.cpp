@@ -1,4 +1,6 @@
-#include "bench/calibration.h"
+#include "gpu/calibration.h"
+
+#include <chrono>
 #include "shared/config.h"
 
 #include "gpu/check.h"
@@ -37,6 +39,7 @@ Calibration run_calibration(Context& ctx, uint32_t invocations, uint32_t samples
       .flush(ctx);
   GpuTimer timer(ctx);
   const CalibrationPush push{samples_each, kLayers, kSide, 0};
+  const auto wall0 = std::chrono::steady_clock::now();
   ctx.submit_and_wait([&](VkCommandBuffer cb) {
     transition(cb, maps, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
                0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
@@ -51,8 +54,16 @@ Calibration run_calibration(Context& ctx, uint32_t invocations, uint32_t samples
     k.dispatch(cb, &push, (invocations + CONFIG_ITEM_GROUP - 1) / CONFIG_ITEM_GROUP);
     timer.end(cb);
   });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   Calibration c;
   for (const auto& [name, t] : timer.collect()) c.seconds += t;
+  // After other work, lavapipe's timestamps around this dispatch have come
+  // back near zero (tests/render/budget_test.cpp); the submission's wall
+  // time, which includes the dispatch, is then the measure.
+  if (c.seconds < 0.5 * wall) {
+    c.seconds = wall;
+    c.wall_clock = true;
+  }
   c.samples = std::uint64_t(invocations) * samples_each;
   if (c.seconds > 0.0) {
     c.ns_per_sample = c.seconds * 1e9 / double(c.samples);

@@ -1,0 +1,171 @@
+#include "render/budget.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <thread>
+
+#include "core/cpu_calibration.h"
+#include "core/error.h"
+#include "gpu/calibration.h"
+#include "render/budget_model.h"
+
+namespace vsl {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+constexpr int kPilotPasses = 16;  // at 1/16 of the pixels: one full pass's paths
+constexpr int kUnbounded = 1 << 20;  // passes: the time limit stops the run
+
+double vsl_pass_seconds(const budget_model::VslPass& v, double pixels, double triangles, double threads, double gpu_ns,
+                        double cpu_ns) {
+  using namespace budget_model;
+  const double gpu = kGpuFixed + kGpuPerPixelColumn * pixels * v.cols +
+                     kGpuPerColumnView * v.cols * std::pow(std::max(triangles, 1.0), kTriangleExponent);
+  const double cpu = kCpuFixed + kCpuPerLight * double(v.lights) + kCpuPerRowLight * double(v.rows) * double(v.lights);
+  return 1e-9 * (gpu_ns * gpu + cpu_ns * cpu / threads);
+}
+
+}  // namespace
+
+double relative_pass_variance(const std::vector<Image>& passes) {
+  const int W = passes[0].width, H = passes[0].height;
+  const std::size_t n = passes.size(), px = std::size_t(W) * H;
+  std::vector<double> mean(px * 3, 0.0), var(px * 3, 0.0);
+  for (std::size_t i = 0; i < px * 3; ++i) {
+    const std::size_t at = 4 * (i / 3) + i % 3;
+    double m = 0.0, m2 = 0.0;
+    for (const Image& p : passes) {
+      const double v = p.rgba[at];
+      m += v, m2 += v * v;
+    }
+    m /= double(n);
+    mean[i] = m;
+    var[i] = std::max(0.0, (m2 - double(n) * m * m) / double(n - 1));
+  }
+  double sum = 0.0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      for (int c = 0; c < 3; ++c) {
+        double r = 0.0;
+        int k = 0;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int xx = x + dx, yy = y + dy;
+            if (xx < 0 || yy < 0 || xx >= W || yy >= H) continue;
+            r += mean[3 * (std::size_t(yy) * W + xx) + c], ++k;
+          }
+        r /= k;
+        sum += var[3 * (std::size_t(y) * W + x) + c] / (r * r + 0.01);
+      }
+  return sum / double(3 * px);
+}
+
+BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, const RenderSettings& base,
+                       double seconds) {
+  const auto t0 = Clock::now();
+  BudgetPlan plan;
+  // The path tracer's pilot: independent one-pass images at a quarter of the
+  // resolution per side; the first also builds the BVH, so it is not timed.
+  RenderSettings pilot = base;
+  pilot.method = Method::Pt;
+  pilot.width = std::max(8, base.width / 4);
+  pilot.height = std::max(8, base.height / 4);
+  pilot.spp = 1;
+  pilot.time_limit = 0.0, pilot.checkpoint = 0;
+  pilot.quiet = true;
+  std::vector<Image> passes;
+  std::vector<double> times;
+  for (int k = 0; k < kPilotPasses; ++k) {
+    pilot.seed = base.seed + 7919u * std::uint64_t(k + 1);
+    const auto t = Clock::now();
+    passes.push_back(renderer.render(pilot).image);
+    if (k > 0) times.push_back(since(t));
+  }
+  std::sort(times.begin(), times.end());
+  const double pixels = double(base.width) * base.height;
+  const double pt_pass = times[times.size() / 2] * pixels / (double(pilot.width) * pilot.height);
+  plan.pt_pass_variance = relative_pass_variance(passes);
+
+  plan.cpu_calibration_ns = run_cpu_calibration().ns_per_sample;
+  if (ctx) {
+    plan.gpu_calibration_ns = run_calibration(*ctx).ns_per_sample;
+    // A tiny VSL render compiles the pipelines a first pass would, so the
+    // model's steady-state pass time holds from the first pass on.
+    RenderSettings warm = base;
+    warm.method = Method::Vsl;
+    warm.width = warm.height = 8;
+    warm.lights = 64, warm.rows = 8, warm.cols = 8;
+    warm.spp = 1, warm.quiet = true;
+    renderer.render(warm);
+  }
+  plan.pilot_seconds = since(t0);
+  const double left = seconds - plan.pilot_seconds;
+  if (left <= 0.0)
+    fail("--budget ", seconds, ": planning alone took ", plan.pilot_seconds, " s; give more time");
+
+  // min_passes: a VSL pass is predicted within a factor of about 2
+  // (docs/budget-model.md), so it must fit twice to keep the run in time.
+  auto add = [&](std::string name, RenderSettings s, double pass_seconds, double relmse_one_pass, double exponent,
+                 double min_passes) {
+    BudgetCandidate c;
+    c.name = std::move(name);
+    s.spp = kUnbounded;
+    s.time_limit = left;
+    s.time_limit_fits = true;
+    c.settings = s;
+    c.pass_seconds = pass_seconds;
+    c.passes = std::floor(left / pass_seconds);
+    c.relmse = c.passes >= min_passes ? relmse_one_pass * std::pow(c.passes, exponent)
+                                      : std::numeric_limits<double>::infinity();
+    plan.candidates.push_back(c);
+  };
+  RenderSettings pt = base;
+  pt.method = Method::Pt;
+  add("pt", pt, pt_pass, plan.pt_pass_variance, -1.0, 1.0);
+  if (ctx && plan.gpu_calibration_ns > 0.0) {
+    const double threads = std::max(1u, std::thread::hardware_concurrency());
+    for (const budget_model::VslPass& v : budget_model::kVslPasses) {
+      RenderSettings s = base;
+      s.method = Method::VslProgressive;
+      s.lights = v.lights, s.rows = v.rows, s.cols = v.cols;
+      add(cat("vsl-progressive (", v.lights, " lights, ", v.rows, " rows, ", v.cols, " columns per pass)"), s,
+          vsl_pass_seconds(v, pixels, double(scene.triangle_count()), threads, plan.gpu_calibration_ns,
+                           plan.cpu_calibration_ns),
+          v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent),
+          budget_model::kPassExponent, 2.0);
+    }
+  }
+  for (std::size_t i = 1; i < plan.candidates.size(); ++i)
+    if (plan.candidates[i].relmse < plan.candidates[std::size_t(plan.chosen)].relmse) plan.chosen = int(i);
+  plan.settings = plan.candidates[std::size_t(plan.chosen)].settings;
+  return plan;
+}
+
+std::string describe(const BudgetPlan& plan) {
+  auto one = [](const BudgetCandidate& c) {
+    char buf[160];
+    if (std::isfinite(c.relmse))
+      std::snprintf(buf, sizeof buf, "%.3g s per pass, %.0f passes, relMSE %.3g", c.pass_seconds, c.passes, c.relmse);
+    else
+      std::snprintf(buf, sizeof buf, "%.3g s per pass, not one fits", c.pass_seconds);
+    return std::string(buf);
+  };
+  const BudgetCandidate& c = plan.candidates[std::size_t(plan.chosen)];
+  std::string s = cat("budget: ", c.name, ": ", one(c), " predicted (");
+  bool first = true;
+  for (std::size_t i = 0; i < plan.candidates.size(); ++i) {
+    if (int(i) == plan.chosen) continue;
+    s += cat(first ? "" : "; ", plan.candidates[i].name, ": ", one(plan.candidates[i]));
+    first = false;
+  }
+  return s + ")";
+}
+
+}  // namespace vsl

@@ -1,0 +1,60 @@
+// --budget SECONDS: the method and per-pass settings that a model of cost
+// and error predicts to give the lowest relMSE in that time on this
+// machine, run progressively so that it ends within it (docs/budget.md,
+// docs/budget-model.md).
+//
+// Candidates: the path tracer, and progressive VSL with each per-pass
+// configuration in render/budget_model.h.
+//  - Cost. The path tracer: a pilot of a few passes at a quarter of the
+//    resolution per side, timed, scaled by the pixels. A VSL pass: the
+//    model fitted to the tradeoff sweeps in the machine's own units (the GPU
+//    calibration sample for columns and shadow maps, the CPU one for light
+//    tracing and rows), so that it carries over to another device, scaled
+//    by the scene's pixels, triangles and lights.
+//  - Error. The path tracer: the pilot's per-pixel variance over
+//    (mean^2 + 0.01), V, divided by the passes. Progressive VSL: one pass's
+//    relMSE a_c V^b (a scene hard for the path tracer is harder for VSL
+//    too, less so), times passes^k; a_c, b and k fitted to the sweeps.
+// Planning also compiles the VSL pipelines (a tiny render), so that a first
+// pass costs what the model says. The chosen candidate runs with
+// time_limit_fits: it stops before a pass that would end past the budget.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/renderer.h"
+#include "render/settings.h"
+
+namespace vsl {
+
+struct BudgetCandidate {
+  std::string name;          // "pt", "vsl-progressive 2500 lights, 300 rows, 300 cols"
+  RenderSettings settings;   // what it would run (spp: as many passes as fit)
+  double pass_seconds = 0;   // predicted
+  double passes = 0;         // that fit in the budget left
+  double relmse = 0;         // predicted after them; +inf where not one pass fits
+};
+
+struct BudgetPlan {
+  RenderSettings settings;  // the choice, ready for Renderer::render
+  std::vector<BudgetCandidate> candidates;
+  int chosen = 0;
+  double pilot_seconds = 0;      // spent planning (pilot, calibrations, pipelines)
+  double pt_pass_variance = 0;   // the pilot's relMSE of one path-traced pass
+  double gpu_calibration_ns = 0, cpu_calibration_ns = 0;
+};
+
+// `seconds`: what is left of the budget. ctx may be null (then the path tracer).
+BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, const RenderSettings& base,
+                       double seconds);
+
+// The relative variance of one pass, var / (r^2 + 0.01) averaged over pixels
+// and channels (relMSE's form), from independent one-pass images: var per
+// pixel from the passes, r^2 from their mean over the 3x3 pixels around.
+double relative_pass_variance(const std::vector<Image>& passes);
+
+// One line for stderr: the choice and every candidate's prediction.
+std::string describe(const BudgetPlan& plan);
+
+}  // namespace vsl

@@ -1,0 +1,89 @@
+// --budget's planning (render/budget.h): the pilot's variance estimator
+// against noise of known variance, and a plan that is the argmin of its own
+// predictions, with every candidate's prediction consistent.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "core/random.h"
+#include "gpu/calibration.h"
+#include "render/budget.h"
+#include "scene/builtin.h"
+#include "support/gpu.h"
+
+namespace vsl {
+namespace {
+
+// Images of value r plus Gaussian noise of sigma: var / (r^2 + 0.01) is
+// sigma^2 / (r^2 + 0.01), within the estimate's sampling error.
+TEST(Budget, PassVarianceMatchesKnownNoise) {
+  for (const auto [r, sigma] : {std::pair{1.0f, 0.3f}, std::pair{0.2f, 0.5f}}) {
+    Pcg32 rng(5, 3);
+    std::vector<Image> passes;
+    for (int k = 0; k < 16; ++k) {
+      Image img(48, 48);
+      for (std::size_t i = 0; i < img.rgba.size(); ++i) {
+        const float u1 = std::max(rng.uniform(), 1e-7f), u2 = rng.uniform();
+        const float g = std::sqrt(-2.0f * std::log(u1)) * std::cos(6.2831853f * u2);
+        img.rgba[i] = i % 4 == 3 ? 1.0f : r + sigma * g;
+      }
+      passes.push_back(img);
+    }
+    const double expected = double(sigma) * sigma / (double(r) * r + 0.01);
+    // r^2 from 9 x 16 samples overestimates it by sigma^2 / 144: a few percent here.
+    EXPECT_NEAR(relative_pass_variance(passes), expected, 0.08 * expected) << r << " " << sigma;
+  }
+}
+
+TEST(Budget, ChoosesTheLowestPredictedError) {
+  const Scene scene = load_scene("cornell-glossy");
+  auto ctx = test::make_test_context();
+  Renderer renderer(ctx.get(), scene);
+  RenderSettings s;
+  s.width = s.height = 64;
+  s.quiet = true;
+  for (double seconds : {0.5, 4.0}) {
+    const BudgetPlan plan = plan_budget(renderer, ctx.get(), scene, s, seconds);
+    ASSERT_GE(plan.candidates.size(), 2u);
+    EXPECT_GT(plan.pt_pass_variance, 0.0);
+    EXPECT_GT(plan.gpu_calibration_ns, 0.0);
+    EXPECT_GT(plan.cpu_calibration_ns, 0.0);
+    EXPECT_LT(plan.pilot_seconds, seconds);
+    double best = std::numeric_limits<double>::infinity();
+    for (const BudgetCandidate& c : plan.candidates) {
+      EXPECT_GT(c.pass_seconds, 0.0) << c.name;
+      EXPECT_EQ(c.passes, std::floor((seconds - plan.pilot_seconds) / c.pass_seconds)) << c.name;
+      EXPECT_TRUE(c.settings.time_limit_fits);
+      best = std::min(best, c.relmse);
+    }
+    EXPECT_EQ(plan.candidates[std::size_t(plan.chosen)].relmse, best);
+    EXPECT_TRUE(is_progressive(plan.settings.method));
+    // The path tracer's prediction is its pilot's variance over its passes.
+    const BudgetCandidate& pt = plan.candidates[0];
+    EXPECT_EQ(pt.settings.method, Method::Pt);
+    EXPECT_NEAR(pt.relmse, plan.pt_pass_variance / pt.passes, 1e-12);
+  }
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// After a render, lavapipe's timestamps around the calibration dispatch
+// came back near zero (7 us for a 40 ms dispatch); the calibration must
+// still measure the dispatch.
+TEST(Budget, CalibrationAfterARenderStillMeasuresTheDispatch) {
+  const Scene scene = load_scene("cornell-glossy");
+  auto ctx = test::make_test_context();
+  const double before = run_calibration(*ctx).ns_per_sample;
+  RenderSettings s;
+  s.width = s.height = 32;
+  s.quiet = true;
+  s.lights = 500, s.rows = 50, s.cols = 50;
+  render(*ctx, scene, s);
+  const double after = run_calibration(*ctx).ns_per_sample;
+  EXPECT_GT(after, 0.3 * before) << before << " ns before a render, " << after << " after";
+  EXPECT_LT(after, 3.0 * before) << before << " ns before a render, " << after << " after";
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+}  // namespace
+}  // namespace vsl
