@@ -43,7 +43,7 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
   RenderSettings s;
   s.width = s.height = 64;
   s.quiet = true;
-  for (double seconds : {0.5, 4.0}) {
+  for (double seconds : {3.0, 8.0}) {  // planning takes about 0.3 s here, 0.6 s sanitized
     const BudgetPlan plan = plan_budget(renderer, ctx.get(), scene, s, seconds);
     ASSERT_GE(plan.candidates.size(), 2u);
     EXPECT_GT(plan.pt_pass_variance, 0.0);
