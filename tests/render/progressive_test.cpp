@@ -147,7 +147,7 @@ TEST(ProgressiveVsl, ErrorFallsPastThePlainVslFloor) {
   s.pixel_centres = true;
   s.radius_alpha = 1.0f;
   const std::map<int, double> plain = errors_at(renderer, s, ref, 32);
-  s.radius_alpha = 0.5f;
+  s.radius_alpha = RenderSettings{}.radius_alpha;  // the default
   const std::map<int, double> prog = errors_at(renderer, s, ref, 64);
   std::vector<std::pair<double, double>> fit_plain, fit_prog;
   for (const auto& [n, e] : plain) fit_plain.emplace_back(n, e);
@@ -156,13 +156,13 @@ TEST(ProgressiveVsl, ErrorFallsPastThePlainVslFloor) {
     std::printf("passes %2d: relMSE plain %s  progressive %.5f\n", n,
                 plain.count(n) ? std::to_string(plain.at(n)).c_str() : "   -    ", e);
   const double k_plain = log_slope(fit_plain), k_prog = log_slope(fit_prog);
-  std::printf("fitted relMSE ~ passes^k: plain k = %.3f (passes 4-32), progressive k = %.3f (4-64)\n", k_plain,
-              k_prog);
+  std::printf("fitted relMSE ~ passes^k: plain k = %.3f (passes 4-32), progressive (alpha %.3f) k = %.3f (4-64)\n",
+              k_plain, s.radius_alpha, k_prog);
   ASSERT_EQ(prog.size(), 5u);
   ASSERT_EQ(plain.size(), 4u);
   EXPECT_LT(prog.at(16), prog.at(4));
   EXPECT_LT(prog.at(64), prog.at(16));
-  EXPECT_LT(prog.at(64), 0.6 * plain.at(32));  // past the plain floor (measured 0.3x)
+  EXPECT_LT(prog.at(64), 0.6 * plain.at(32));  // past the plain floor (measured 0.40x at alpha 2/3)
   EXPECT_LT(k_prog, -0.15);
   EXPECT_GT(k_plain, k_prog + 0.1);
   EXPECT_EQ(ctx->validation_messages(), 0);
