@@ -116,7 +116,7 @@ def main():
         plt.close(fig)
 
         pt = [(r["seconds"], r["relmse"]) for r in rows if r["method"] == "pt" and r["relmse"] > 0]
-        lines += [f"## {scene}", "", f"![error against time, {scene}](images/tradeoff-{scene}.png)", "",
+        lines += [f"## {scene}", "", f"![error against time, {scene}]({os.path.relpath(png, os.path.dirname(args.table) or '.')})", "",
                   "| method | configuration | time (s) | relMSE | energy kept | PT relMSE at equal time | ratio | PT time to equal error | speed-up |",
                   "|---|---|---|---|---|---|---|---|---|"]
         for r in sorted(rows, key=lambda r: (r["method"], r["seconds"])):
