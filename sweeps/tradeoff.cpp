@@ -126,10 +126,8 @@ int main(int argc, char** argv) {
     co.quiet = true;
     Context ctx(co);
     // The machine's units (the budget's cost model is fitted in them,
-    // render/budget.h): the median of three calibration runs each, first.
-    std::vector<double> gpu_ns;
-    for (int i = 0; i < 3; ++i) gpu_ns.push_back(run_calibration(ctx).ns_per_sample);
-    std::sort(gpu_ns.begin(), gpu_ns.end());
+    // render/budget.h), measured first.
+    const double gpu_ns = calibrate(ctx).ns_per_sample;
     const double cpu_ns = run_cpu_calibration().ns_per_sample;
     struct Knobs {
       Method method;
@@ -228,7 +226,7 @@ int main(int argc, char** argv) {
     for (const Row& r : rows)
       csv += cat(stem, ",", r.method, ",\"", r.label, "\",", r.lights, ",", r.cols, ",", r.rows, ",", r.spp, ",", r.clamp,
                  ",", r.radius_scale, ",", r.vsl_samples, ",", r.seed, ",", r.seconds, ",", r.m.relmse, ",", r.m.rmse, ",",
-                 r.m.smape, ",", r.m.luminance_ratio, ",", res * res, ",", scene.triangle_count(), ",", gpu_ns[1], ",",
+                 r.m.smape, ",", r.m.luminance_ratio, ",", res * res, ",", scene.triangle_count(), ",", gpu_ns, ",",
                  cpu_ns, ",", std::thread::hardware_concurrency(), ",\"", ctx.device_name(), "\"\n");
     const std::string csv_path = cat(out_dir, "/tradeoff-", stem, ".csv");
     AtomicFile f(csv_path);

@@ -67,8 +67,9 @@ def main():
              "on each scene, timed from process start to exit, its relMSE against the sweep's reference "
              "(`build/tradeoff/`, `bash tools/tradeoff.sh`), and the best fixed configuration of that sweep at T "
              "(see tools/budget_eval.py). The model is in docs/budget-model.md.", "",
-             "| scene | T (s) | choice | passes | time (s) | time / T | relMSE | best fixed at T | its relMSE | ratio | within noise |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| scene | T (s) | choice | predicted relMSE (best other) | passes | time (s) | time / T | relMSE | "
+             "best fixed at T | its relMSE | ratio | within noise |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     ok = True
     with tempfile.TemporaryDirectory() as tmp:
         for scene in args.scenes.split():
@@ -92,7 +93,11 @@ def main():
                 bound = best[1] + 2 * max(best[2], 0.1 * best[1])
                 within = e <= bound
                 ok &= within
-                lines.append(f"| {scene} | {T:g} | {st['budget']['chosen']} | {passes} | {wall:.2f} | {wall / T:.2f} | "
+                cands = st["budget"]["candidates"]
+                pred = next(c["relmse"] for c in cands if c["name"] == st["budget"]["chosen"])
+                other = min((c["relmse"] for c in cands if c["name"] != st["budget"]["chosen"] and c["relmse"] is not None),
+                            default=float("inf"))
+                lines.append(f"| {scene} | {T:g} | {st['budget']['chosen']} | {pred:.3g} ({other:.3g}) | {passes} | {wall:.2f} | {wall / T:.2f} | "
                              f"{e:.5f} | {best[0]} | {best[1]:.5f} | {e / best[1]:.2f} | {'yes' if within else 'no'} |")
                 print(lines[-1], flush=True)
     with open(args.out + ".tmp", "w") as f:

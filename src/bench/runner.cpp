@@ -36,13 +36,10 @@ int run_bench(const BenchOptions& o) {
   co.quiet = true;
   Context ctx(co);
 
-  // The calibration kernel first: the median of three runs is the unit.
-  std::vector<Calibration> runs;
-  for (int i = 0; i < 3; ++i) runs.push_back(run_calibration(ctx, o.quick ? 16384 : 65536, 64));
-  std::sort(runs.begin(), runs.end(), [](const Calibration& a, const Calibration& b) { return a.ns_per_sample < b.ns_per_sample; });
+  // The calibration kernel first (gpu/calibration.h).
   BenchConfig cfg;
   cfg.quick = o.quick;
-  cfg.calibration = runs[1];
+  cfg.calibration = calibrate(ctx, o.quick ? 16384 : 65536);
   if (!(cfg.calibration.ns_per_sample > 0.0)) fail("bench: ", ctx.device_name(), " gives no GPU timestamps");
 
   register_cases(ctx, cfg);

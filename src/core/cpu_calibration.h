@@ -11,7 +11,7 @@ struct CpuCalibration {
   double seconds = 0.0;
 };
 
-// About `samples` samples (default ~10 ms on a 2020s core); the median of three runs.
-CpuCalibration run_cpu_calibration(unsigned samples = 1u << 16);
+// `samples` samples per run (2^18: about 8 ms on this machine's cores); the median of three runs.
+CpuCalibration run_cpu_calibration(unsigned samples = 1u << 18);
 
 }  // namespace vsl

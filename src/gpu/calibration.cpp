@@ -1,6 +1,8 @@
 #include "gpu/calibration.h"
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 #include "shared/config.h"
 
 #include "gpu/check.h"
@@ -70,6 +72,14 @@ Calibration run_calibration(Context& ctx, uint32_t invocations, uint32_t samples
     c.gflops = kFlopPerSample * double(c.samples) / c.seconds * 1e-9;
   }
   return c;
+}
+
+Calibration calibrate(Context& ctx, uint32_t invocations) {
+  std::vector<Calibration> runs;
+  for (int i = 0; i < 3; ++i) runs.push_back(run_calibration(ctx, invocations, 64));
+  std::sort(runs.begin(), runs.end(),
+            [](const Calibration& a, const Calibration& b) { return a.ns_per_sample < b.ns_per_sample; });
+  return runs[1];
 }
 
 }  // namespace vsl

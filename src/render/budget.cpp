@@ -71,6 +71,10 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
                        double seconds) {
   const auto t0 = Clock::now();
   BudgetPlan plan;
+  // The machine's units first: right after a parallel pilot, TBB's workers
+  // still spin and the single-threaded CPU sample measured up to 2.7x slow.
+  plan.cpu_calibration_ns = run_cpu_calibration().ns_per_sample;
+  if (ctx) plan.gpu_calibration_ns = calibrate(*ctx).ns_per_sample;
   // The path tracer's pilot: independent one-pass images at a quarter of the
   // resolution per side; the first also builds the BVH, so it is not timed.
   RenderSettings pilot = base;
@@ -93,9 +97,7 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   const double pt_pass = times[times.size() / 2] * pixels / (double(pilot.width) * pilot.height);
   plan.pt_pass_variance = relative_pass_variance(passes);
 
-  plan.cpu_calibration_ns = run_cpu_calibration().ns_per_sample;
   if (ctx) {
-    plan.gpu_calibration_ns = run_calibration(*ctx).ns_per_sample;
     // A tiny VSL render compiles the pipelines a first pass would, so the
     // model's steady-state pass time holds from the first pass on.
     RenderSettings warm = base;

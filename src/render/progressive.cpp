@@ -8,19 +8,6 @@
 
 namespace vsl {
 
-namespace {
-
-void add_seconds(std::vector<std::pair<std::string, double>>& to, const std::vector<std::pair<std::string, double>>& from) {
-  for (const auto& [name, t] : from) {
-    bool found = false;
-    for (auto& [n, sum] : to)
-      if (n == name) sum += t, found = true;
-    if (!found) to.emplace_back(name, t);
-  }
-}
-
-}  // namespace
-
 double progressive_radius_factor(int pass, double alpha) {
   double r2 = 1.0;
   for (int i = 1; i <= pass; ++i) r2 *= (double(i) + alpha) / (double(i) + 1.0);
@@ -59,16 +46,7 @@ RenderResult render_progressive(Renderer& renderer, const RenderSettings& s, con
     RenderResult r = renderer.render(progressive_pass(one, pass));
     last_pass = elapsed() - pass_start;
     mean.add(r.image);
-    add_seconds(out.stats.stage_seconds, r.stats.stage_seconds);
-    add_seconds(out.stats.host_seconds, r.stats.host_seconds);
-    out.stats.lights = r.stats.lights;
-    out.stats.shadow_maps += r.stats.shadow_maps;
-    out.stats.shadow_triangles += r.stats.shadow_triangles;
-    out.stats.batches += r.stats.batches;
-    out.stats.virtual_lights += r.stats.virtual_lights;
-    out.stats.rows += r.stats.rows;
-    out.stats.columns += r.stats.columns;
-    for (const auto& c : r.stats.nonfinite) out.stats.nonfinite.push_back(c);
+    out.stats.accumulate(r.stats);
     if (hooks.on_progress) hooks.on_progress(mean.count(), s.spp);
     if (hooks.on_checkpoint && s.checkpoint > 0 && mean.count() % s.checkpoint == 0)
       hooks.on_checkpoint(mean.mean(), mean.count());

@@ -25,10 +25,27 @@ glm::vec2 gbuffer_jitter(const RenderSettings& s, int sample) {
   return pixel_jitter(uint32_t(index), UINT32_MAX, 0);
 }
 
-void RenderStats::add_time(const std::string& stage, double seconds) {
-  for (auto& [name, t] : stage_seconds)
+namespace {
+void add_named(std::vector<std::pair<std::string, double>>& to, const std::string& stage, double seconds) {
+  for (auto& [name, t] : to)
     if (name == stage) { t += seconds; return; }
-  stage_seconds.emplace_back(stage, seconds);
+  to.emplace_back(stage, seconds);
+}
+}  // namespace
+
+void RenderStats::add_time(const std::string& stage, double seconds) { add_named(stage_seconds, stage, seconds); }
+
+void RenderStats::accumulate(const RenderStats& pass) {
+  for (const auto& [name, t] : pass.stage_seconds) add_named(stage_seconds, name, t);
+  for (const auto& [name, t] : pass.host_seconds) add_named(host_seconds, name, t);
+  lights = pass.lights;
+  shadow_maps += pass.shadow_maps;
+  shadow_triangles += pass.shadow_triangles;
+  batches += pass.batches;
+  virtual_lights += pass.virtual_lights;
+  rows += pass.rows;
+  columns += pass.columns;
+  nonfinite.insert(nonfinite.end(), pass.nonfinite.begin(), pass.nonfinite.end());
 }
 
 double RenderStats::time(const std::string& stage) const {

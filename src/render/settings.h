@@ -120,6 +120,9 @@ struct RenderStats {
   } progressive;
   void add_time(const std::string& stage, double seconds);
   double time(const std::string& stage) const;
+  // Adds another render's times and counts (a progressive render's passes);
+  // `lights` is per render, so it is taken, not summed.
+  void accumulate(const RenderStats& pass);
 };
 
 }  // namespace vsl
