@@ -10,7 +10,12 @@
 // does the reference, so the images compare pixel for pixel.
 //
 //   vsl-tradeoff SCENE [--res N] [--ref-spp N] [--out DIR] [--seeds S]
-// writes DIR/tradeoff-SCENE.csv and caches DIR/reference-SCENE-N-SPP.exr.
+//                [--set full|lean] [--ref-only]
+// writes DIR/tradeoff-SCENE.csv and caches the reference's two halves,
+// DIR/reference-SCENE-N-SPP-{a,b}.exr (their difference measures its noise,
+// the CSV's reference_relmse) and their mean, DIR/reference-SCENE-N-SPP.exr
+// (cached alone, as the 128x128 ones are, it is used as it is). --ref-only
+// makes the reference and stops.
 #include <algorithm>
 #include <chrono>
 #include <thread>
@@ -65,12 +70,35 @@ Image path_traced(const Scene& scene, int res, int spp, std::uint64_t seed, doub
   return img;
 }
 
+Image average(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) fail("the reference's halves differ in size");
+  Image m = a;
+  for (std::size_t i = 0; i < m.rgba.size(); ++i) m.rgba[i] = 0.5f * (a.rgba[i] + b.rgba[i]);
+  return m;
+}
+
+// The mean reference's variance in relMSE units: E[((a - b) / 2)^2] is the
+// variance of (a + b) / 2 when a and b are independent and alike. Every
+// relMSE measured against the reference carries it on top of its own.
+double half_difference_noise(const Image& a, const Image& b, const Image& ref) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < ref.rgba.size(); ++i) {
+    if (i % 4 == 3) continue;  // alpha
+    const double d = 0.5 * (double(a.rgba[i]) - b.rgba[i]), r = ref.rgba[i];
+    sum += d * d / (r * r + 0.01);
+    ++n;
+  }
+  return n ? sum / double(n) : 0.0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
     std::string scene_name = "cornell-glossy", out_dir = "tradeoff";
     int res = 128, ref_spp = 8192, seeds = 3;
+    bool lean = false, ref_only = false;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       auto next = [&]() -> std::string {
@@ -81,6 +109,11 @@ int main(int argc, char** argv) {
       else if (a == "--ref-spp") ref_spp = std::atoi(next().c_str());
       else if (a == "--out") out_dir = next();
       else if (a == "--seeds") seeds = std::atoi(next().c_str());
+      else if (a == "--set") {
+        const std::string v = next();
+        if (v != "lean" && v != "full") fail("--set: '", v, "' is not lean or full");
+        lean = v == "lean";
+      } else if (a == "--ref-only") ref_only = true;
       else if (a[0] != '-') scene_name = a;
       else fail("unknown option '", a, "'");
     }
@@ -89,19 +122,37 @@ int main(int argc, char** argv) {
     const Scene scene = load_scene(scene_name);
     const std::string stem = fs::path(scene_name).stem().string();
 
-    // The reference, cached by scene, size and passes.
-    const std::string ref_path = cat(out_dir, "/reference-", stem, "-", res, "-", ref_spp, ".exr");
+    // The reference, cached by scene, size and passes: two independent
+    // halves, whose difference measures the reference's own noise.
+    const std::string ref_stem = cat(out_dir, "/reference-", stem, "-", res, "-", ref_spp);
+    const std::string half_a = ref_stem + "-a.exr", half_b = ref_stem + "-b.exr";
     Image ref;
-    if (fs::exists(ref_path)) {
-      ref = read_exr(ref_path);
-      std::fprintf(stderr, "reference: %s (cached)\n", ref_path.c_str());
+    double ref_noise = -1.0;  // unknown (a single cached reference)
+    if (fs::exists(half_a) && fs::exists(half_b)) {
+      const Image a = read_exr(half_a), b = read_exr(half_b);
+      ref = average(a, b);
+      ref_noise = half_difference_noise(a, b, ref);
+      if (!fs::exists(ref_stem + ".exr")) write_exr(ref_stem + ".exr", ref, {{"vsl:scene", scene_name}});
+      std::fprintf(stderr, "reference: %s, %s (cached)\n", half_a.c_str(), half_b.c_str());
+    } else if (fs::exists(ref_stem + ".exr")) {
+      ref = read_exr(ref_stem + ".exr");
+      std::fprintf(stderr, "reference: %s.exr (cached)\n", ref_stem.c_str());
     } else {
-      double t = 0;
-      std::fprintf(stderr, "reference: path tracing %d passes at %dx%d...\n", ref_spp, res, res);
-      ref = path_traced(scene, res, ref_spp, 987654321, &t);
-      write_exr(ref_path, ref, {{"vsl:scene", scene_name}, {"vsl:passes", std::to_string(ref_spp)}});
-      std::fprintf(stderr, "reference: %.1f s\n", t);
+      if (ref_spp < 2) fail("--ref-spp ", ref_spp, ": the reference needs two halves");
+      double ta = 0, tb = 0;
+      std::fprintf(stderr, "reference: path tracing 2 x %d passes at %dx%d...\n", ref_spp / 2, res, res);
+      const Image a = path_traced(scene, res, ref_spp / 2, 987654321, &ta);
+      write_exr(half_a, a, {{"vsl:scene", scene_name}, {"vsl:passes", std::to_string(ref_spp / 2)}});
+      const Image b = path_traced(scene, res, ref_spp / 2, 123456789, &tb);
+      write_exr(half_b, b, {{"vsl:scene", scene_name}, {"vsl:passes", std::to_string(ref_spp / 2)}});
+      ref = average(a, b);
+      ref_noise = half_difference_noise(a, b, ref);
+      // The mean too, for `vsl compare` (tools/budget_eval.py).
+      write_exr(ref_stem + ".exr", ref, {{"vsl:scene", scene_name}, {"vsl:passes", std::to_string(ref_spp)}});
+      std::fprintf(stderr, "reference: %.1f s\n", ta + tb);
     }
+    if (ref_noise >= 0) std::fprintf(stderr, "reference: its own noise, relMSE %.5f\n", ref_noise);
+    if (ref_only) return 0;
 
     std::vector<Row> rows;
     auto report = [&](const Row& r) {
@@ -110,7 +161,11 @@ int main(int argc, char** argv) {
                    r.m.relmse, r.m.luminance_ratio);
     };
     // Path tracer: its passes.
-    for (int spp : {1, 4, 16, 64, 256, 1024})
+    // The lean set (for 512x512, where the full one takes an hour a scene):
+    // the path tracer to 256 passes (its 1/n is measured, not assumed), and
+    // the configurations that bound each method's curve.
+    const std::vector<int> pt_spp = lean ? std::vector<int>{1, 4, 16, 64, 256} : std::vector<int>{1, 4, 16, 64, 256, 1024};
+    for (int spp : pt_spp)
       for (int s = 1; s <= seeds; ++s) {
         Row r;
         r.method = "pt";
@@ -147,7 +202,16 @@ int main(int argc, char** argv) {
         {Method::VplClamped, 10000, 300, 0.1f, 1, 1}, {Method::VplClamped, 40000, 1000, 0.01f, 1, 1},
         {Method::Vpl, 10000, 300, 0, 1, 1},    {Method::Vpl, 40000, 1000, 0, 1, 1},
     };
-    for (const Knobs& k : knobs)
+    const Knobs lean_knobs[] = {
+        {Method::Vsl, 1000, 100, 0, 1, 1},    {Method::Vsl, 2500, 300, 0, 1, 1},
+        {Method::Vsl, 10000, 300, 0, 1, 1},   {Method::Vsl, 10000, 300, 0, 2, 1},
+        {Method::Vsl, 10000, 1000, 0, 2, 1},  {Method::Vsl, 40000, 1000, 0, 2, 1},
+        {Method::VplClamped, 10000, 300, 0.01f, 1, 1}, {Method::VplClamped, 40000, 1000, 0.01f, 1, 1},
+        {Method::Vpl, 10000, 300, 0, 1, 1},
+    };
+    const auto knob_set = lean ? std::vector<Knobs>(std::begin(lean_knobs), std::end(lean_knobs))
+                               : std::vector<Knobs>(std::begin(knobs), std::end(knobs));
+    for (const Knobs& k : knob_set)
       for (int s = 1; s <= seeds; ++s) {
         RenderSettings rs;
         rs.width = rs.height = res;
@@ -185,7 +249,9 @@ int main(int argc, char** argv) {
       int cols;
       float radius_scale;
     };
-    for (const Pass& k : {Pass{1000, 100, 2.0f}, Pass{2500, 300, 2.0f}})
+    const std::vector<Pass> passes = lean ? std::vector<Pass>{{2500, 300, 2.0f}}
+                                          : std::vector<Pass>{{1000, 100, 2.0f}, {2500, 300, 2.0f}};
+    for (const Pass& k : passes)
       for (int s = 1; s <= seeds; ++s) {
         RenderSettings rs;
         rs.width = rs.height = res;
@@ -222,12 +288,14 @@ int main(int argc, char** argv) {
       }
 
     std::string csv = "scene,method,label,lights,cols,rows,spp,clamp,radius_scale,vsl_samples,seed,seconds,relmse,rmse,"
-                      "smape,luminance_ratio,pixels,triangles,gpu_calibration_ns,cpu_calibration_ns,threads,device\n";
+                      "smape,luminance_ratio,pixels,triangles,gpu_calibration_ns,cpu_calibration_ns,threads,device,"
+                      "reference_relmse\n";
     for (const Row& r : rows)
       csv += cat(stem, ",", r.method, ",\"", r.label, "\",", r.lights, ",", r.cols, ",", r.rows, ",", r.spp, ",", r.clamp,
                  ",", r.radius_scale, ",", r.vsl_samples, ",", r.seed, ",", r.seconds, ",", r.m.relmse, ",", r.m.rmse, ",",
                  r.m.smape, ",", r.m.luminance_ratio, ",", res * res, ",", scene.triangle_count(), ",", gpu_ns, ",",
-                 cpu_ns, ",", std::thread::hardware_concurrency(), ",\"", ctx.device_name(), "\"\n");
+                 cpu_ns, ",", std::thread::hardware_concurrency(), ",\"", ctx.device_name(), "\",",
+                 ref_noise >= 0 ? cat(ref_noise) : std::string(), "\n");
     const std::string csv_path = cat(out_dir, "/tradeoff-", stem, ".csv");
     AtomicFile f(csv_path);
     f.write(csv.data(), csv.size());

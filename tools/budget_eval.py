@@ -24,6 +24,17 @@ import time
 from collections import defaultdict
 
 
+def ref_noise(r):
+    """The reference's own noise in relMSE, where the sweep measured it."""
+    v = r.get("reference_relmse") or ""
+    return float(v) if v else 0.0
+
+
+def noise_of(path):
+    with open(path, newline="") as f:
+        return max((ref_noise(r) for r in csv.DictReader(f)), default=0.0)
+
+
 def sweep(path):
     groups = defaultdict(list)
     with open(path, newline="") as f:
@@ -31,19 +42,19 @@ def sweep(path):
             groups[(r["method"], r["label"])].append(r)
     out = []
     for (method, label), rs in groups.items():
-        e = [float(r["relmse"]) for r in rs]
+        e = [float(r["relmse"]) - ref_noise(r) for r in rs]
         se = statistics.stdev(e) / math.sqrt(len(e)) if len(e) > 1 else 0.0
         out.append({"method": method, "label": label, "seconds": statistics.median(float(r["seconds"]) for r in rs),
                     "relmse": statistics.fmean(e), "se": se})
     return out
 
 
-def pt_at(points, t, ref_spp):
+def pt_at(points, t, ref_spp, corrected=False):
     """The path tracer's relMSE at t. Past its longest run it falls as 1/t
     down to the reference's own noise (its one-pass relMSE over ref_spp),
-    which every measured relMSE includes."""
+    which every measured relMSE includes (unless the sweep subtracted it)."""
     pts = sorted((p["seconds"], p["relmse"], p["se"]) for p in points if p["method"] == "pt")
-    floor = pts[0][1] / ref_spp if pts[0][0] < pts[-1][0] else 0.0
+    floor = pts[0][1] / ref_spp if pts[0][0] < pts[-1][0] and not corrected else 0.0
     if t <= pts[0][0]:
         return pts[0][1] * pts[0][0] / t, pts[0][2] / pts[0][1]
     if t >= pts[-1][0]:
@@ -65,7 +76,8 @@ def main():
     lines = ["# --budget against the tradeoff sweep", "",
              f"Made by `bash tools/budget.sh`: `vsl render SCENE --budget T --res {args.res}x{args.res} --pixel-centres` "
              "on each scene, timed from process start to exit, its relMSE against the sweep's reference "
-             "(`build/tradeoff/`, `bash tools/tradeoff.sh`), and the best fixed configuration of that sweep at T "
+             f"(`{args.sweeps}/`, `bash tools/tradeoff.sh`; less the reference's own noise where the sweep measured it), "
+             "and the best fixed configuration of that sweep at T "
              "(see tools/budget_eval.py). The model is in docs/budget-model.md.", "",
              "| scene | T (s) | choice | predicted relMSE (best other) | passes | time (s) | time / T | relMSE | "
              "best fixed at T | its relMSE | ratio | within noise |",
@@ -73,7 +85,8 @@ def main():
     ok = True
     with tempfile.TemporaryDirectory() as tmp:
         for scene in args.scenes.split():
-            pts = sweep(os.path.join(args.sweeps, f"tradeoff-{scene}.csv"))
+            csv_path = os.path.join(args.sweeps, f"tradeoff-{scene}.csv")
+            pts, noise = sweep(csv_path), noise_of(csv_path)
             ref = os.path.join(args.sweeps, f"reference-{scene}-{args.res}-4096.exr")
             for T in [float(x) for x in args.budgets.split()]:
                 exr, js, cj = (os.path.join(tmp, n) for n in ("b.exr", "b.json", "c.json"))
@@ -82,10 +95,10 @@ def main():
                                 "--pixel-centres", "--quiet", "-o", exr, "--stats", js], check=True)
                 wall = time.monotonic() - t0
                 subprocess.run(["build/vsl", "compare", exr, ref, "--json", cj], check=True, stdout=subprocess.DEVNULL)
-                e = json.load(open(cj))["relmse"]
+                e = json.load(open(cj))["relmse"] - noise
                 st = json.load(open(js))
                 passes = st.get("progressive", st.get("path_tracer", {})).get("passes", 0)
-                e_pt, rel_pt = pt_at(pts, T, 4096)
+                e_pt, rel_pt = pt_at(pts, T, 4096, noise > 0)
                 best = ("pt at T", e_pt, rel_pt * e_pt)
                 for p in pts:
                     if p["method"] != "pt" and p["seconds"] <= T and p["relmse"] < best[1]:

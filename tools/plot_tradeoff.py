@@ -27,6 +27,13 @@ def load(paths):
     return rows
 
 
+def ref_noise(r):
+    """The reference's own noise in relMSE (its two halves' difference),
+    which every relMSE against it carries; 0 where not measured."""
+    v = r.get("reference_relmse") or ""
+    return float(v) if v else 0.0
+
+
 def summarise(rows):
     groups = defaultdict(list)
     for r in rows:
@@ -36,7 +43,8 @@ def summarise(rows):
         out.append({
             "scene": scene, "method": method, "label": label,
             "seconds": statistics.median(float(r["seconds"]) for r in rs),
-            "relmse": statistics.fmean(float(r["relmse"]) for r in rs),
+            # Less the reference's own noise where the sweep measured it.
+            "relmse": statistics.fmean(float(r["relmse"]) - ref_noise(r) for r in rs),
             "energy": statistics.fmean(float(r["luminance_ratio"]) for r in rs),
             "device": rs[0].get("device", ""),
         })
@@ -85,6 +93,11 @@ def main():
     lines = ["# Speed against accuracy", "",
              "Made by `bash tools/tradeoff.sh`; relMSE against a converged path-traced reference, "
              "time of one render, medians over seeds. Device: " + (summary[0]["device"] if summary else "?") + ".", ""]
+    noise = sorted({(r["scene"], ref_noise(r)) for r in load(args.csv) if ref_noise(r) > 0})
+    if noise:
+        lines += ["The reference's own noise (the relMSE between its two halves' mean and the truth, measured from "
+                  "their difference) is subtracted from every relMSE: " +
+                  ", ".join(f"{s} {v:.5f}" for s, v in noise) + ".", ""]
     os.makedirs(args.out, exist_ok=True)
     for scene in scenes:
         rows = [s for s in summary if s["scene"] == scene]

@@ -2,12 +2,14 @@
 # Builds the suite with AddressSanitizer and UBSan (build-asan/) and runs it:
 # every test but the estimator-agreement suite (Agreement.*: Monte Carlo
 # runs that the main build has checked, 4x slower here, on code the other
-# tests also drive) and --budget's equal-time comparison (a timing test: the
-# sanitizers slow the host code 3x and lavapipe not at all, so the model's
-# choice and the runs it is compared with mean nothing here; the main build
-# runs it alone), under core validation (the main run covers
-# synchronization validation). Undefined behaviour aborts. Leak checking is off: Mesa's LLVM and the loader keep allocations
-# alive past exit by design; use-after-free, overflows and UB all still fail.
+# tests also drive) and --budget's timing tests (its equal-time comparison
+# and the viewer's 1 s budget: the sanitizers slow the host code 3x and
+# lavapipe not at all, so planning may outlast the budget and the model's
+# choice means nothing here; the main build runs them), under core
+# validation (the main run covers synchronization validation). Undefined
+# behaviour aborts. Leak checking is off: Mesa's LLVM and the loader keep
+# allocations alive past exit by design; use-after-free, overflows and UB
+# all still fail.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-asan
@@ -23,6 +25,6 @@ echo "sanitized build: $(( $(date +%s) - start )) s"
 
 start=$(date +%s)
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -E 'Agreement\.|BudgetCli\.EndsWithin'
+  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -E 'Agreement\.|BudgetCli\.EndsWithin|ViewCli\.Budget'
 
 echo "sanitized test suite: $(( $(date +%s) - start )) s"

@@ -7,14 +7,18 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/build.sh
 # VSL_TRADEOFF_SCENES and VSL_TRADEOFF_RES choose others (the README's
-# figures: the defaults); references are cached per scene and resolution.
+# figures: the defaults; `VSL_TRADEOFF_SCENES="kitchen hall tableau"
+# VSL_TRADEOFF_RES=512` the equal-time table), VSL_TRADEOFF_SET full or
+# lean the configurations; references are cached per scene and resolution.
 scenes=${VSL_TRADEOFF_SCENES:-cornell-glossy tableau hall}
 res=${VSL_TRADEOFF_RES:-128}
-out=build/tradeoff images=docs/images table=docs/tradeoff.md
+out=build/tradeoff images=docs/images table=docs/tradeoff.md set=full seeds=3
 if [ "$res" != 128 ]; then
-  out=build/tradeoff-$res images=docs/images/tradeoff-$res table=docs/tradeoff-$res.md
+  # Past 128x128 the lean set, two seeds: the full one takes an hour a scene at 512x512.
+  out=build/tradeoff-$res images=docs/images/tradeoff-$res table=docs/tradeoff-$res.md set=lean seeds=2
 fi
+set=${VSL_TRADEOFF_SET:-$set}
 for s in $scenes; do
-  build/vsl-tradeoff "$s" --res "$res" --ref-spp 4096 --out "$out"
+  build/vsl-tradeoff "$s" --res "$res" --ref-spp 4096 --out "$out" --set "$set" --seeds "$seeds"
 done
 /usr/bin/python3 tools/plot_tradeoff.py "$out"/tradeoff-*.csv --out "$images" --table "$table"

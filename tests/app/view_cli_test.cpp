@@ -100,7 +100,8 @@ TEST(ViewCli, BudgetChoosesAndStopsRefining) {
   ASSERT_EQ(v.status, 0) << v.output;
   std::ifstream in(dir / "view.json");
   const nlohmann::json j = nlohmann::json::parse(in);
-  EXPECT_NE(j["budget"]["chosen"].get<std::string>().find("budget: "), std::string::npos);
+  const std::string chosen = j["budget"]["chosen"].get<std::string>();
+  EXPECT_NE(chosen.find("budget: "), std::string::npos) << chosen;
   const int batches = j["batches"].get<int>();
   EXPECT_GE(batches, 1);
   EXPECT_LT(batches, 300);
