@@ -17,7 +17,7 @@ layout(binding = SHADE_BIND_SHADOW) uniform sampler2DArrayShadow shadow_maps;
 layout(push_constant) uniform Push { ShadePush pc; };
 
 void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 p = ivec2(gl_GlobalInvocationID.xy) + ivec2(pc.origin_x, pc.origin_y);
   if (p.x >= int(pc.width) || p.y >= int(pc.height)) return;
   vec3 sum = vec3(0.0);
   if (pc.add_emission != 0u) sum += imageLoad(g_emission, p).rgb;

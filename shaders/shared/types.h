@@ -77,7 +77,7 @@ struct ShadePush {
   uint seed;            // sample sequences of the VSL estimator
   float clamp_max;      // vpl-clamped: largest RGB channel per light
   float vsl_multiplier; // times vsl_sample_count
-  uint pad0, pad1;
+  uint origin_x, origin_y;  // compute: the first pixel of the dispatch (--crop)
 };
 
 // MRCS rows: one row per sampled pixel.

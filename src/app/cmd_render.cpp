@@ -22,6 +22,7 @@
 #include "render/many_light.h"
 #include "render/path_tracer_settings.h"
 #include "scene/builtin.h"
+#include "scene/camera.h"
 #include "vsl_version.h"
 
 namespace vsl {
@@ -38,6 +39,26 @@ std::string joined_args(const Options& o) {
   std::string s;
   for (std::size_t i = 0; i < o.args.size(); ++i) s += (i ? " " : "") + o.args[i];
   return s;
+}
+
+// What parts of one image must share (vsl merge): the settings, the camera
+// and the environment; not the crop or the pass range.
+std::string part_key(const Options& o, const RenderSettings& rs, const Scene& scene) {
+  std::ostringstream k;
+  k.precision(9);
+  const Camera c = active_camera(scene);
+  k << settings_key(rs) << " camera " << c.position.x << "," << c.position.y << "," << c.position.z << " "
+    << c.forward.x << "," << c.forward.y << "," << c.forward.z << " " << c.up.x << "," << c.up.y << "," << c.up.z
+    << " " << c.yfov << " env '" << o.env << "' " << o.env_rotate_degrees << " sky ";
+  if (o.sky) k << (*o.sky)[0] << "," << (*o.sky)[1] << "," << (*o.sky)[2];
+  k << " subdivide " << o.subdivide;
+  return k.str();
+}
+
+// An EXR of the render's --crop window, placed in the whole image.
+ImageWindow part_window(const RenderSettings& rs) {
+  const PixelRect r = crop_rect(rs);
+  return cropped(rs) ? ImageWindow{r.x0, r.y0, rs.width, rs.height} : ImageWindow{};
 }
 
 // Ctrl-C during a progressive render (pt, vsl-progressive): finish the
@@ -60,7 +81,7 @@ RenderResult run_progressive(const Options& o, const RenderSettings& rs, Rendere
   hooks.on_checkpoint = [&](const Image& img, int passes) {
     Metadata m = meta;
     m.push_back({"vsl:passes", std::to_string(passes)});
-    write_exr(o.exr, img, m);
+    write_exr(o.exr, img, m, false, part_window(rs));
     write_png(o.png, img, o.exposure);
   };
   RenderResult r = renderer.render(rs, hooks);
@@ -118,7 +139,12 @@ int cmd_render(const Options& o) {
   Metadata meta = {{"vsl:scene", o.scene},
                    {"vsl:command", joined_args(o)},
                    {"vsl:device", device},
-                   {"vsl:gitRevision", VSL_GIT_REVISION}};
+                   {"vsl:gitRevision", VSL_GIT_REVISION},
+                   {"vsl:settings", part_key(o, rs, scene)}};
+  if (progressive) {
+    meta.push_back({"vsl:spp", std::to_string(rs.spp)});
+    meta.push_back({"vsl:passFirst", std::to_string(rs.pass_first)});
+  }
   const auto t1 = Clock::now();
   RenderResult r;
   if (progressive) {
@@ -136,7 +162,7 @@ int cmd_render(const Options& o) {
   const std::size_t nonfinite = r.image.count_nonfinite();
   if (nonfinite) std::fprintf(stderr, "vsl: warning: %zu non-finite pixel values\n", nonfinite);
 
-  write_exr(o.exr, r.image, meta);
+  write_exr(o.exr, r.image, meta, false, part_window(rs));
   write_png(o.png, r.image, o.exposure);
 
   if (!o.stats.empty()) {
@@ -145,6 +171,9 @@ int cmd_render(const Options& o) {
     j["device"] = device;
     j["git_revision"] = VSL_GIT_REVISION;
     j["resolution"] = {{"width", o.render.width}, {"height", o.render.height}};
+    const PixelRect cr = crop_rect(rs);
+    j["crop"] = {{"x0", cr.x0}, {"y0", cr.y0}, {"x1", cr.x1}, {"y1", cr.y1}};
+    if (progressive) j["pass_range"] = {rs.pass_first, rs.pass_end > 0 ? rs.pass_end : rs.spp};
     j["settings"] = {{"method", method_name(rs.method)},
                      {"spp", rs.spp},
                      {"seed", rs.seed},

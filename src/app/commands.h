@@ -15,6 +15,8 @@ int cmd_devices(const Options& o);
 int cmd_lights(const Options& o);
 // Metrics of IMAGE against REFERENCE; 4 if a --fail-above limit is exceeded.
 int cmd_compare(const Options& o);
+// Joins the tiles and pass ranges of one render (core/image_merge.h).
+int cmd_merge(const Options& o);
 
 // The Vulkan context every command asks for: --device, and validation from
 // --validate or VSL_VALIDATION (1, or sync).

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     if (o.command == "devices") return vsl::cmd_devices(o);
     if (o.command == "lights") return vsl::cmd_lights(o);
     if (o.command == "compare") return vsl::cmd_compare(o);
+    if (o.command == "merge") return vsl::cmd_merge(o);
     if (o.command == "view") return vsl::cmd_view(o);
     if (o.command == "bench") return vsl::cmd_bench(o);
     return vsl::cmd_render(o);

@@ -109,6 +109,28 @@ std::array<float, 9> parse_look_at(const std::string& v) {
   return out;
 }
 
+// --crop X0,X1,Y0,Y1: fractions of the image, pbrt's --cropwindow order.
+void parse_crop(const std::string& v, double crop[4]) {
+  std::size_t n = 0, start = 0;
+  while (start <= v.size()) {
+    const std::size_t comma = std::min(v.find(',', start), v.size());
+    if (n == 4) break;
+    crop[n++] = parse_double("--crop", v.substr(start, comma - start), 0.0, 1.0);
+    start = comma + 1;
+  }
+  if (n != 4 || start <= v.size()) fail("--crop: expected X0,X1,Y0,Y1 (fractions of the image), got '", v, "'");
+  if (crop[0] >= crop[1] || crop[2] >= crop[3]) fail("--crop ", v, ": needs X0 < X1 and Y0 < Y1");
+}
+
+// --passes A:B: passes A to B - 1.
+void parse_passes(const std::string& v, int& first, int& end) {
+  const std::size_t colon = v.find(':');
+  if (colon == std::string::npos) fail("--passes: expected A:B (passes A to B - 1 of --spp), got '", v, "'");
+  first = int(parse_int("--passes", v.substr(0, colon), 0, 1 << 20));
+  end = int(parse_int("--passes", v.substr(colon + 1), 1, 1 << 20));
+  if (first >= end) fail("--passes ", v, ": needs A < B");
+}
+
 ColumnsPass parse_columns_pass(const std::string& v) {
   if (v == "compute") return ColumnsPass::Compute;
   if (v == "raster") return ColumnsPass::Raster;
@@ -168,6 +190,12 @@ std::string usage(const std::string& command) {
         "  --seed S             random seed (default 1)\n"
         "  --pixel-centres      every sample at its pixel's centre, no jitter (to compare\n"
         "                       with centre-sampled references pixel for pixel)\n"
+        "  --crop X0,X1,Y0,Y1   render only this window, in fractions of the image (pbrt's\n"
+        "                       --cropwindow): an EXR whose data window is the tile; the\n"
+        "                       lights, rows and clusters are the whole image's, so tiles\n"
+        "                       join (vsl merge) into exactly the whole render\n"
+        "  --passes A:B         pt, vsl-progressive: passes A to B - 1 of the --spp-pass\n"
+        "                       run, their mean (vsl merge averages ranges into the run)\n"
         "  --area-samples M     direct: point samples over the area lights (default 64)\n"
         "  --shadow-res P       shadow-map resolution (default 512 direct, 256 virtual lights)\n"
         "  --shadow-cull on|off draw only the triangle clusters each shadow view sees (default on)\n"
@@ -266,6 +294,17 @@ std::string usage(const std::string& command) {
         "  --fail-above M=VALUE   exit with status 4 if metric M is above VALUE\n"
         "                         (repeatable; NaN counts as above)\n"
         "  -h, --help             this help\n";
+  if (command == "merge")
+    return
+        "usage: vsl merge OUT.exr PART.exr...\n"
+        "  Joins the parts of one render into OUT.exr: tiles (vsl render --crop) into\n"
+        "  the whole image, and pass ranges (--passes) into their mean, weighted by\n"
+        "  their passes. The parts must share the scene and every setting but the crop\n"
+        "  and the passes, the tiles must cover the image exactly once, and every tile\n"
+        "  must have the same pass ranges, none overlapping. Written atomically.\n"
+        "\n"
+        "  --quiet              no summary on stderr\n"
+        "  -h, --help           this help\n";
   if (command == "devices")
     return "usage: vsl devices\n  Lists the Vulkan devices and their indices for --device.\n\n  --validate           enable the Khronos validation layer\n  -h, --help           this help\n";
   return
@@ -278,6 +317,7 @@ std::string usage(const std::string& command) {
       "  bench     benchmark the renderer's stages (Google Benchmark)\n"
       "  lights    trace virtual lights and summarise them\n"
       "  compare   error metrics of an EXR against a reference EXR\n"
+      "  merge     join the tiles and pass ranges of a render made in parts\n"
       "  devices   list Vulkan devices\n"
       "  help      this help; 'vsl help render' for a command's options\n"
       "  version   print the version\n";
@@ -328,7 +368,7 @@ Options parse_options(int argc, const char* const* argv) {
     return o;
   }
   if (o.command != "render" && o.command != "view" && o.command != "bench" && o.command != "lights" && o.command != "compare" &&
-      o.command != "devices" && o.command != "version")
+      o.command != "merge" && o.command != "devices" && o.command != "version")
     fail("unknown command '", o.command, "' (try 'vsl help')");
 
   bool have_scene = false;
@@ -362,6 +402,8 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--clamp") r.clamp = parse_float(a, value(), 1e-12, 1e12);
     else if (a == "--indirect-only") r.indirect_only = true;
     else if (a == "--pixel-centres") r.pixel_centres = true;
+    else if (a == "--crop") parse_crop(value(), r.crop);
+    else if (a == "--passes") parse_passes(value(), r.pass_first, r.pass_end);
     else if (a == "--max-depth") r.max_depth = int(parse_int(a, value(), 1, 1024));
     else if (a == "--time-limit") r.time_limit = parse_float(a, value(), 1e-3, 1e7);
     else if (a == "--budget") o.budget = parse_double(a, value(), 0.1, 1e6);
@@ -395,6 +437,8 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--repetitions" && o.command == "bench") o.repetitions = int(parse_int(a, value(), 1, 1000));
     else if (a == "--list" && o.command == "bench") o.list = true;
     else if (!a.empty() && a[0] == '-') fail("unknown option '", a, "' (try 'vsl help ", o.command, "')");
+    else if (o.command == "merge" && o.exr.empty()) o.exr = a;
+    else if (o.command == "merge") o.parts.push_back(a);
     else if (o.command == "compare" && o.image.empty()) o.image = a;
     else if (o.command == "compare" && o.reference.empty()) o.reference = a;
     else if ((o.command == "render" || o.command == "view" || o.command == "lights") && !have_scene) {
@@ -410,10 +454,25 @@ Options parse_options(int argc, const char* const* argv) {
   if (o.budget > 0.0)
     for (const char* f : {"--method", "--spp", "--time-limit", "--lights", "--rows", "--cols"})
       if (o.given.count(f)) fail("--budget chooses the method and its settings: drop ", f);
+  if (o.budget > 0.0)
+    for (const char* f : {"--crop", "--passes"})
+      if (o.given.count(f)) fail("--budget plans a whole render: drop ", f);
+  if (o.command == "view")
+    for (const char* f : {"--crop", "--passes"})
+      if (o.given.count(f)) fail(f, " is for 'vsl render' (parts of an image for vsl merge), not the viewer");
+  if (o.given.count("--passes")) {
+    if (!is_progressive(r.method))
+      fail("--passes: method ", method_name(r.method), " renders in one pass; use pt or vsl-progressive");
+    if (r.pass_end > r.spp) fail("--passes ", r.pass_first, ":", r.pass_end, ": past --spp ", r.spp);
+  }
+  if (o.given.count("--crop") && (r.width < 1 || r.height < 1 || crop_rect(r).width() < 1 || crop_rect(r).height() < 1))
+    fail("--crop: the window holds no pixel of the ", r.width, "x", r.height, " image");
   r.lights = o.lights;
   r.radius_k = o.radius_k;
   r.radius_scale = o.radius_scale;
   r.cluster_seed = r.seed;
+  if (o.command == "merge" && !o.help && o.parts.empty())
+    fail("merge: expected OUT.exr and at least one PART.exr (try 'vsl help merge')");
   if (o.command == "compare" && !o.help) {
     if (o.reference.empty()) fail("compare: expected IMAGE and REFERENCE (try 'vsl help compare')");
     if (!o.json.empty() && o.json == o.error_image) fail("--json and --error-image name the same file '", o.json, "'");

@@ -59,6 +59,7 @@ struct Options {
   // vsl compare IMAGE REFERENCE.
   std::string image;                                       // IMAGE
   std::string reference;                                   // REFERENCE
+  std::vector<std::string> parts;                          // vsl merge OUT PARTS...
   std::string error_image;                                 // --error-image
   double threshold = kDefaultErrorThreshold;               // --threshold (fraction_over)
   std::vector<std::pair<std::string, double>> fail_above;  // --fail-above METRIC=VALUE, in order

@@ -50,12 +50,22 @@ const char* const kChannels[] = {"R", "G", "B", "A"};
 
 }  // namespace
 
-void write_exr(const std::string& path, const Image& img, const Metadata& meta, bool keep_alpha) {
+void write_exr(const std::string& path, const Image& img, const Metadata& meta, bool keep_alpha,
+               const ImageWindow& window) {
   if (!img.valid())
     vsl::fail(path, ": cannot write: ", img.width, "x", img.height, " image holds ",
               img.rgba.size(), " floats");
+  const bool part = window.full_width > 0 && window.full_height > 0;
+  if (part && (window.x < 0 || window.y < 0 || window.x + img.width > window.full_width ||
+               window.y + img.height > window.full_height))
+    vsl::fail(path, ": cannot write: a ", img.width, "x", img.height, " window at ", window.x, ",", window.y,
+              " does not fit in ", window.full_width, "x", window.full_height);
   try {
-    Imf::Header header(img.width, img.height);
+    const Imath::Box2i display(Imath::V2i(0, 0), part ? Imath::V2i(window.full_width - 1, window.full_height - 1)
+                                                      : Imath::V2i(img.width - 1, img.height - 1));
+    const Imath::Box2i data(Imath::V2i(window.x, window.y),
+                            Imath::V2i(window.x + img.width - 1, window.y + img.height - 1));
+    Imf::Header header(display, part ? data : display);
     header.compression() = Imf::ZIP_COMPRESSION;
     const int channels = keep_alpha ? 4 : 3;
     for (int c = 0; c < channels; ++c) header.channels().insert(kChannels[c], Imf::Channel(Imf::FLOAT));
@@ -65,8 +75,9 @@ void write_exr(const std::string& path, const Image& img, const Metadata& meta, 
     const std::size_t xs = 4 * sizeof(float), ys = xs * std::size_t(img.width);
     // Slice takes char* even for output; OutputFile only reads through it.
     char* base = reinterpret_cast<char*>(const_cast<float*>(img.rgba.data()));
+    const Imath::Box2i dw = header.dataWindow();
     for (int c = 0; c < channels; ++c)
-      fb.insert(kChannels[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xs, ys));
+      fb.insert(kChannels[c], Imf::Slice::Make(Imf::FLOAT, base + c * sizeof(float), dw, xs, ys));
 
     AtomicFile file(path);
     {
@@ -83,7 +94,7 @@ void write_exr(const std::string& path, const Image& img, const Metadata& meta, 
   }
 }
 
-Image read_exr(const std::string& path, Metadata* meta) {
+Image read_exr(const std::string& path, Metadata* meta, ImageWindow* window) {
   // Probe first: OpenEXR's messages for these cases are long and generic.
   if (std::error_code ec; std::filesystem::is_directory(path, ec)) {
     vsl::fail(path, ": cannot open: is a directory");
@@ -122,6 +133,11 @@ Image read_exr(const std::string& path, Metadata* meta) {
     in.setFrameBuffer(fb);
     in.readPixels(dw.min.y, dw.max.y);
 
+    if (window) {
+      const Imath::Box2i disp = header.displayWindow();
+      window->x = dw.min.x - disp.min.x, window->y = dw.min.y - disp.min.y;
+      window->full_width = disp.max.x - disp.min.x + 1, window->full_height = disp.max.y - disp.min.y + 1;
+    }
     if (meta) {
       meta->clear();
       for (auto it = header.begin(); it != header.end(); ++it)

@@ -30,12 +30,22 @@ struct Image {  // linear RGBA float, row-major, top row first
 // name (the order OpenEXR keeps its header in).
 using Metadata = std::vector<std::pair<std::string, std::string>>;
 
+// Where an image lies inside a larger one (--crop): an EXR's data window at
+// (x, y) inside a full_width x full_height display window. Full size 0: the
+// image is the whole of it.
+struct ImageWindow {
+  int x = 0, y = 0;
+  int full_width = 0, full_height = 0;
+};
+
 // Float32 linear R, G, B (and A only if keep_alpha), ZIP-compressed, with the
-// metadata as string attributes.
+// metadata as string attributes; a window makes the data window a part of
+// the display window.
 void write_exr(const std::string& path, const Image& img, const Metadata& meta = {},
-               bool keep_alpha = false);
-// Any half/float/uint R, G, B (and A) scanline or tiled file; missing A reads as 1.
-Image read_exr(const std::string& path, Metadata* meta = nullptr);
+               bool keep_alpha = false, const ImageWindow& window = {});
+// Any half/float/uint R, G, B (and A) scanline or tiled file; missing A reads
+// as 1. The pixels are the data window's; *window says where it lies.
+Image read_exr(const std::string& path, Metadata* meta = nullptr, ImageWindow* window = nullptr);
 
 // Radiance HDR (.hdr, RGBE) through stb_image: linear RGB, alpha 1. Throws
 // vsl::Error "<path>: ..." when the file cannot be read or decoded.

@@ -62,8 +62,8 @@ FullscreenPass::FullscreenPass(Context& ctx, const uint32_t* frag_spv, std::size
   set_ = allocate_set(ctx, pool_, compiled_->set_layout);
 }
 
-void FullscreenPass::record(VkCommandBuffer cb, const void* push) const {
-  begin_pass(cb, compiled_->pass, framebuffer_, width_, height_);
+void FullscreenPass::record(VkCommandBuffer cb, const void* push, VkRect2D area) const {
+  begin_pass(cb, compiled_->pass, framebuffer_, width_, height_, {}, area);
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, compiled_->pipeline);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, compiled_->layout, 0, 1, &set_, 0, nullptr);
   if (push_bytes_) vkCmdPushConstants(cb, compiled_->layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_bytes_, push);

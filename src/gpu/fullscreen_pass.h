@@ -24,7 +24,8 @@ class FullscreenPass {
 
   DescriptorWriter writer() const { return DescriptorWriter(set_); }
   // Draws, then makes the additions visible to compute, transfer and later passes.
-  void record(VkCommandBuffer cb, const void* push) const;
+  // area: the pixels to shade (an empty extent: all).
+  void record(VkCommandBuffer cb, const void* push, VkRect2D area = {}) const;
 
   // Whether the device can blend into RGBA32F attachments.
   static bool supported(Context& ctx);

@@ -6,18 +6,18 @@
 namespace vsl {
 
 void begin_pass(VkCommandBuffer cb, VkRenderPass pass, VkFramebuffer framebuffer, uint32_t width, uint32_t height,
-                const std::vector<VkClearValue>& clears) {
+                const std::vector<VkClearValue>& clears, VkRect2D area) {
+  if (area.extent.width == 0 || area.extent.height == 0) area = {{0, 0}, {width, height}};
   VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   bi.renderPass = pass;
   bi.framebuffer = framebuffer;
-  bi.renderArea = {{0, 0}, {width, height}};
+  bi.renderArea = area;
   bi.clearValueCount = uint32_t(clears.size());
   bi.pClearValues = clears.empty() ? nullptr : clears.data();
   vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
   VkViewport vp{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
-  VkRect2D sc{{0, 0}, {width, height}};
   vkCmdSetViewport(cb, 0, 1, &vp);
-  vkCmdSetScissor(cb, 0, 1, &sc);
+  vkCmdSetScissor(cb, 0, 1, &area);
 }
 
 RenderPass make_render_pass(Context& ctx, const RenderPassDesc& d) {

@@ -25,10 +25,11 @@ struct RenderPassDesc {
 
 RenderPass make_render_pass(Context& ctx, const RenderPassDesc& d);
 
-// Begins `pass` over the whole width x height framebuffer, with its clear
-// values, and sets the dynamic viewport and scissor to cover it.
+// Begins `pass` on the width x height framebuffer, with its clear values:
+// the viewport covers it all, the render area and scissor `area` (an empty
+// extent: all of it), so that a window's fragments are the whole pass's.
 void begin_pass(VkCommandBuffer cb, VkRenderPass pass, VkFramebuffer framebuffer, uint32_t width, uint32_t height,
-                const std::vector<VkClearValue>& clears = {});
+                const std::vector<VkClearValue>& clears = {}, VkRect2D area = {});
 
 Framebuffer make_framebuffer(Context& ctx, VkRenderPass pass, const std::vector<VkImageView>& views,
                              uint32_t width, uint32_t height, uint32_t layers);

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "core/error.h"
 #include "core/random.h"
 #include "core/sampling.h"
 #include "host/light_sources.h"
@@ -233,16 +234,24 @@ PathTraceResult path_trace(const Scene& scene, const RayScene& rays, const PathT
                           std::abs(scene.bounds.hi.x), std::abs(scene.bounds.hi.y), std::abs(scene.bounds.hi.z), 1e-6f});
   const Camera cam = active_camera(scene);
   const int W = opt.width, H = opt.height;
-  std::vector<glm::dvec3> sum(std::size_t(W) * H, glm::dvec3(0.0));
+  const int X0 = opt.x0, Y0 = opt.y0, X1 = opt.x1 < 0 ? W : opt.x1, Y1 = opt.y1 < 0 ? H : opt.y1;
+  if (X0 < 0 || Y0 < 0 || X1 > W || Y1 > H || X0 >= X1 || Y0 >= Y1)
+    fail("path tracer: window ", X0, "..", X1, " x ", Y0, "..", Y1, " is empty or outside ", W, "x", H);
+  const int TW = X1 - X0, TH = Y1 - Y0;
+  std::vector<glm::dvec3> sum(std::size_t(TW) * TH, glm::dvec3(0.0));
   PathTraceResult out;
   out.threads = tbb::this_task_arena::max_concurrency();
   const int total = std::max(1, opt.spp);
+  const int first = opt.pass_first, end = opt.pass_end > 0 ? opt.pass_end : total;
+  if (first < 0 || first >= end || end > total)
+    fail("path tracer: passes ", first, ":", end, " are not a range of 0:", total);
   // When the last pass began: time_limit_fits predicts the next from it.
   double t_last = std::chrono::duration<double>(Clock::now() - t0).count();
-  for (int pass = 0; pass < total; ++pass) {
+  for (int pass = first; pass < end; ++pass) {
     if (opt.stop && opt.stop->load()) break;
     const double t_pass = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (opt.time_limit > 0.0 && pass > 0 && t_pass + (opt.time_limit_fits ? t_pass - t_last : 0.0) >= opt.time_limit)
+    if (opt.time_limit > 0.0 && pass > first &&
+        t_pass + (opt.time_limit_fits ? t_pass - t_last : 0.0) >= opt.time_limit)
       break;
     t_last = t_pass;
     // The raster path's jitter: the pixel centre for one sample, else R2.
@@ -250,25 +259,26 @@ PathTraceResult path_trace(const Scene& scene, const RayScene& rays, const PathT
                             ? pixel_jitter(uint32_t(pass % opt.pixel_positions), uint32_t(opt.pixel_positions), opt.seed)
                             : pixel_jitter(uint32_t(pass), uint32_t(total), opt.seed);
     std::atomic<std::uint64_t> pass_rays{0};
-    tbb::parallel_for(0, H, [&](int y) {
+    tbb::parallel_for(Y0, Y1, [&](int y) {
       std::uint64_t row_rays = 0;  // one atomic add per row keeps the hot loop free of shared writes
-      for (int x = 0; x < W; ++x) {
-        const std::uint64_t pixel = std::uint64_t(y) * W + x;
+      for (int x = X0; x < X1; ++x) {
+        const std::uint64_t pixel = std::uint64_t(y) * W + x;  // the whole image's index: its stream
         // Nearby PCG streams are correlated: hash (seed, pass, pixel) instead.
         Pcg32 rng(splitmix64(opt.seed ^ splitmix64((std::uint64_t(pass) << 40) ^ pixel)), 0);
         glm::vec3 o, d;
         camera_ray(cam, W, H, float(x) + j.x, float(y) + j.y, o, d);
         const glm::vec3 c = trace_path(scene, rays, L, o, d, opt.max_depth, opt.indirect_only, rng, row_rays);
-        if (std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)) sum[pixel] += glm::dvec3(c);
+        if (std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z))
+          sum[std::size_t(y - Y0) * TW + std::size_t(x - X0)] += glm::dvec3(c);
       }
       pass_rays.fetch_add(row_rays, std::memory_order_relaxed);
     });
     out.rays += pass_rays.load();
-    out.passes = pass + 1;
-    out.paths += std::uint64_t(W) * H;
-    if (opt.on_progress) opt.on_progress(out.passes, total);
+    out.passes = pass + 1 - first;
+    out.paths += std::uint64_t(TW) * TH;
+    if (opt.on_progress) opt.on_progress(out.passes, end - first);
     if (opt.checkpoint > 0 && out.passes % opt.checkpoint == 0 && opt.on_checkpoint) {
-      Image img(W, H);
+      Image img(TW, TH);
       for (std::size_t i = 0; i < sum.size(); ++i) {
         const glm::dvec3 v = sum[i] / double(out.passes);
         img.rgba[4 * i] = float(v.x), img.rgba[4 * i + 1] = float(v.y), img.rgba[4 * i + 2] = float(v.z);
@@ -277,7 +287,7 @@ PathTraceResult path_trace(const Scene& scene, const RayScene& rays, const PathT
       opt.on_checkpoint(img, out.passes);
     }
   }
-  out.image = Image(W, H);
+  out.image = Image(TW, TH);
   const double n = std::max(1, out.passes);
   for (std::size_t i = 0; i < sum.size(); ++i) {
     const glm::dvec3 v = sum[i] / n;

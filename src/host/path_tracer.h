@@ -35,11 +35,16 @@ struct PathTracerOptions {
   // S > 0 = cycle through the raster path's S positions for --spp S (1 =
   // pixel centres), so the reference matches a GPU render pixel for pixel.
   int pixel_positions = 0;
+  // A window of the image (--crop), and passes [pass_first, pass_end) of
+  // the spp-pass run (--passes; pass_end 0 = spp): each pixel's paths are
+  // the whole run's, so windows and ranges join into it.
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // -1: width, height
+  int pass_first = 0, pass_end = 0;
 };
 
 struct PathTraceResult {
-  Image image;
-  int passes = 0;
+  Image image;  // the window's pixels
+  int passes = 0;  // rendered (from pass_first)
   double seconds = 0.0;
   std::uint64_t paths = 0;  // camera paths traced
   std::uint64_t rays = 0;   // Embree queries: path segments plus shadow rays

@@ -9,11 +9,17 @@
 
 namespace vsl {
 
+VkRect2D render_area(const RenderSettings& s) {
+  const PixelRect r = crop_rect(s);
+  return {{r.x0, r.y0}, {uint32_t(r.width()), uint32_t(r.height())}};
+}
+
 Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, GbufferPass& gbuffer, ShadowPass& shadow,
                  std::vector<LightBatch> batches, const Image2D& accum, GpuTimer& timer, RenderStats& stats,
                  const AccumulateDesc& desc) {
   const uint32_t W = uint32_t(s.width), H = uint32_t(s.height);
   const Camera cam = active_camera(scene);
+  const VkRect2D area = render_area(s);
   if (batches.empty()) batches.push_back(LightBatch{});  // emission only
   Progress progress(desc.progress_label, long(batches.size()), s.quiet);
   for (std::size_t bi = 0; bi < batches.size(); ++bi) {
@@ -37,7 +43,7 @@ Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, Gbuf
       timer.end(cb);
       for (int sample = 0; sample < s.spp; ++sample) {
         timer.begin(cb, "gbuffer");
-        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, gbuffer_jitter(s, sample)));
+        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, gbuffer_jitter(s, sample)), area);
         timer.end(cb);
         shader::ShadePush push{};
         push.camera = glm::vec4(cam.position, 1.0f / float(s.spp));
@@ -54,8 +60,9 @@ Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, Gbuf
         push.seed = sample == 0 ? uint32_t(s.seed) : shader::hash_combine(uint32_t(s.seed), uint32_t(sample));
         push.clamp_max = s.clamp;
         push.vsl_multiplier = s.vsl_samples;
+        push.origin_x = uint32_t(area.offset.x), push.origin_y = uint32_t(area.offset.y);
         timer.begin(cb, desc.shade_stage);
-        desc.shade(cb, push);
+        desc.shade(cb, push, area);
         timer.end(cb);
         // This sample's writes are seen by the next one, and by the readback.
         memory_barrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
@@ -68,7 +75,7 @@ Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, Gbuf
     progress.update(long(bi + 1));
   }
   progress.finish();
-  return read_back(ctx, accum);
+  return read_back(ctx, accum, area);
 }
 
 }  // namespace vsl

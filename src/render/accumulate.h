@@ -22,11 +22,16 @@ struct AccumulateDesc {
   const char* shade_stage = "shading";  // the stats key of the shading time
   uint32_t shadow_resolution = 0;
   bool add_emission = true;  // emitters seen by the camera, added once
-  // Records one shading dispatch; `push` is filled in for the batch and sample.
-  std::function<void(VkCommandBuffer, const shader::ShadePush&)> shade;
+  // Records one shading dispatch over `area` (the --crop window); `push` is
+  // filled in for the batch and sample, its origin at the area's corner.
+  std::function<void(VkCommandBuffer, const shader::ShadePush&, const VkRect2D& area)> shade;
 };
 
-// Renders into `accum` (RGBA32F storage image) and reads it back.
+// The --crop window as a render area.
+VkRect2D render_area(const RenderSettings& s);
+
+// Renders into `accum` (RGBA32F storage image) and reads back the --crop
+// window of it.
 Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, GbufferPass& gbuffer, ShadowPass& shadow,
                  std::vector<LightBatch> batches, const Image2D& accum, GpuTimer& timer, RenderStats& stats,
                  const AccumulateDesc& desc);

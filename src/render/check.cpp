@@ -23,9 +23,9 @@ std::size_t nonfinite_matrix(const ReducedMatrix& m) {
   return count(reinterpret_cast<const float*>(m.rgb.data()), m.rgb.size() * 3);
 }
 
-std::size_t nonfinite_gbuffer(Context& ctx, const GbufferPass& g) {
+std::size_t nonfinite_gbuffer(Context& ctx, const GbufferPass& g, VkRect2D area) {
   std::size_t bad = 0;
-  for (int i = 0; i < GBUF_COUNT; ++i) bad += read_back(ctx, g.image(i)).count_nonfinite();
+  for (int i = 0; i < GBUF_COUNT; ++i) bad += read_back(ctx, g.image(i), area).count_nonfinite();
   return bad;
 }
 

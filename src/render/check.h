@@ -16,6 +16,6 @@ std::size_t nonfinite_lights(const std::vector<shader::VslLight>& lights);
 std::size_t nonfinite_matrix(const ReducedMatrix& m);
 // Reads every G-buffer image back (after the frame: it leaves them in
 // TRANSFER_SRC layout) and counts non-finite R, G, B values.
-std::size_t nonfinite_gbuffer(Context& ctx, const GbufferPass& gbuffer);
+std::size_t nonfinite_gbuffer(Context& ctx, const GbufferPass& gbuffer, VkRect2D area = {});
 
 }  // namespace vsl

@@ -113,9 +113,10 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   desc.shade_stage = "columns";
   desc.shadow_resolution = res;
   desc.add_emission = !s.indirect_only;  // emitters seen directly are not indirect light
-  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push) {
-    if (raster) fullscreen->record(cb, &push);
-    else kernel->dispatch(cb, &push, (W + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP, (H + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);
+  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push, const VkRect2D& area) {
+    const uint32_t w = area.extent.width, h = area.extent.height;
+    if (raster) fullscreen->record(cb, &push, area);
+    else kernel->dispatch(cb, &push, (w + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP, (h + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);
   };
   return accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, st, desc);
 }

@@ -70,13 +70,13 @@ RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSetting
 
   AccumulateDesc desc;
   desc.shadow_resolution = uint32_t(s.shadow_resolution);
-  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push) {
-    shade.dispatch(cb, &push, (push.width + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP,
-                   (push.height + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);
+  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push, const VkRect2D& area) {
+    shade.dispatch(cb, &push, (area.extent.width + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP,
+                   (area.extent.height + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);
   };
   result.image = accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, result.stats, desc);
   if (s.check) {
-    result.stats.nonfinite.emplace_back("gbuffer", nonfinite_gbuffer(ctx, gbuffer));
+    result.stats.nonfinite.emplace_back("gbuffer", nonfinite_gbuffer(ctx, gbuffer, render_area(s)));
     result.stats.nonfinite.emplace_back("shading", result.image.count_nonfinite());
   }
   return result;

@@ -69,10 +69,10 @@ GbufferPass::GbufferPass(Context& ctx, const SceneGpu& scene, uint32_t width, ui
   pipeline_ = make_graphics_pipeline(ctx, gd);
 }
 
-void GbufferPass::record(VkCommandBuffer cb, const glm::mat4& view_proj) {
+void GbufferPass::record(VkCommandBuffer cb, const glm::mat4& view_proj, VkRect2D area) {
   std::vector<VkClearValue> clears(GBUF_COUNT + 1);
   clears[GBUF_COUNT].depthStencil = {1.0f, 0};
-  begin_pass(cb, pass_, framebuffer_, width_, height_, clears);
+  begin_pass(cb, pass_, framebuffer_, width_, height_, clears, area);
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   VkDeviceSize offset = 0;
   VkBuffer vb = scene_->vertices();

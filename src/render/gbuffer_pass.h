@@ -16,7 +16,8 @@ namespace vsl {
 class GbufferPass {
  public:
   GbufferPass(Context& ctx, const SceneGpu& scene, uint32_t width, uint32_t height);
-  void record(VkCommandBuffer cb, const glm::mat4& view_proj);
+  // area: the pixels to rasterize (an empty extent: all).
+  void record(VkCommandBuffer cb, const glm::mat4& view_proj, VkRect2D area = {});
   const Image2D& image(int i) const { return images_[i]; }
 
  private:

@@ -13,6 +13,7 @@
 #include "host/radius.h"
 #include "host/ray_scene.h"
 #include "render/check.h"
+#include "render/accumulate.h"
 #include "render/columns.h"
 #include "render/rows.h"
 
@@ -144,7 +145,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
 
   result.image = shade_columns(ctx, scene, gpu_scene, gbuffer, accum, timer, lights, reps, s, st);
   if (s.check) {
-    st.nonfinite.emplace_back("gbuffer", nonfinite_gbuffer(ctx, gbuffer));
+    st.nonfinite.emplace_back("gbuffer", nonfinite_gbuffer(ctx, gbuffer, render_area(s)));
     st.nonfinite.emplace_back("columns", result.image.count_nonfinite());
   }
   return result;

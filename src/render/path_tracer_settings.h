@@ -21,6 +21,9 @@ inline PathTracerOptions path_tracer_options(const RenderSettings& s) {
   o.time_limit_fits = s.time_limit_fits;
   if (s.pixel_centres) o.pixel_positions = 1;
   o.checkpoint = s.checkpoint;
+  const PixelRect r = crop_rect(s);
+  o.x0 = r.x0, o.y0 = r.y0, o.x1 = r.x1, o.y1 = r.y1;
+  o.pass_first = s.pass_first, o.pass_end = s.pass_end;
   return o;
 }
 

@@ -22,6 +22,7 @@ RenderSettings progressive_pass(const RenderSettings& base, int pass) {
   s.radius_scale = float(double(base.radius_scale) * progressive_radius_factor(pass, base.radius_alpha));
   s.jitter_pass = pass;
   s.time_limit = 0.0, s.checkpoint = 0;
+  s.pass_first = s.pass_end = 0;
   return s;
 }
 
@@ -34,20 +35,25 @@ RenderResult render_progressive(Renderer& renderer, const RenderSettings& s, con
   one.spp = 1;
   one.quiet = true;  // the passes' own stage progress: the caller shows the passes
   RunningMean mean;
-  mean.reset(s.width, s.height);
+  const PixelRect rect = crop_rect(s);
+  mean.reset(rect.width(), rect.height());
+  const int first = s.pass_first, end = s.pass_end > 0 ? s.pass_end : s.spp;
+  if (first < 0 || first >= end || end > s.spp)
+    fail("--passes ", first, ":", end, " is not a range of the ", s.spp, " passes");
   RenderResult out;
   // time_limit_fits: the next pass is predicted to take as long as the last
   // (the first also compiles pipelines).
   double last_pass = 0.0;
-  for (int pass = 0; pass < s.spp; ++pass) {
-    if (pass > 0 && s.time_limit > 0.0 && elapsed() + (s.time_limit_fits ? last_pass : 0.0) >= s.time_limit) break;
-    if (pass > 0 && hooks.stop && hooks.stop->load()) break;
+  for (int pass = first; pass < end; ++pass) {
+    if (pass > first && s.time_limit > 0.0 && elapsed() + (s.time_limit_fits ? last_pass : 0.0) >= s.time_limit)
+      break;
+    if (pass > first && hooks.stop && hooks.stop->load()) break;
     const double pass_start = elapsed();
     RenderResult r = renderer.render(progressive_pass(one, pass));
     last_pass = elapsed() - pass_start;
     mean.add(r.image);
     out.stats.accumulate(r.stats);
-    if (hooks.on_progress) hooks.on_progress(mean.count(), s.spp);
+    if (hooks.on_progress) hooks.on_progress(mean.count(), end - first);
     if (hooks.on_checkpoint && s.checkpoint > 0 && mean.count() % s.checkpoint == 0)
       hooks.on_checkpoint(mean.mean(), mean.count());
   }
@@ -55,7 +61,7 @@ RenderResult render_progressive(Renderer& renderer, const RenderSettings& s, con
   RenderStats::Progressive& p = out.stats.progressive;
   p.passes = mean.count();
   p.alpha = s.radius_alpha;
-  p.last_radius_factor = progressive_radius_factor(p.passes - 1, s.radius_alpha);
+  p.last_radius_factor = progressive_radius_factor(first + p.passes - 1, s.radius_alpha);
   p.relative_error = mean.relative_error();
   p.seconds = elapsed();
   return out;

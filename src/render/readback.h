@@ -8,6 +8,7 @@
 
 namespace vsl {
 
-Image read_back(Context& ctx, const Image2D& image);
+// area: the pixels to read (an empty extent: all).
+Image read_back(Context& ctx, const Image2D& image, VkRect2D area = {});
 
 }  // namespace vsl

@@ -1,6 +1,9 @@
 #include "render/settings.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <sstream>
 
 #include "core/sampling.h"
 
@@ -16,6 +19,32 @@ const char* method_name(Method m) {
     case Method::VslProgressive: return "vsl-progressive";
   }
   return "?";
+}
+
+PixelRect crop_rect(const RenderSettings& s) {
+  const auto at = [](double f, int n) { return std::clamp(int(std::ceil(f * double(n))), 0, n); };
+  return {at(s.crop[0], s.width), at(s.crop[2], s.height), at(s.crop[1], s.width), at(s.crop[3], s.height)};
+}
+
+bool cropped(const RenderSettings& s) {
+  const PixelRect r = crop_rect(s);
+  return r.x0 != 0 || r.y0 != 0 || r.x1 != s.width || r.y1 != s.height;
+}
+
+std::string settings_key(const RenderSettings& s) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "method " << method_name(s.method) << " res " << s.width << "x" << s.height << " spp " << s.spp << " seed "
+    << s.seed << " cluster_seed " << s.cluster_seed << " lights " << s.lights << " rows " << s.rows << " cols "
+    << s.cols << " rows_on " << int(s.rows_device) << " columns_pass " << int(s.columns_pass) << " radius_k "
+    << s.radius_k << " radius_scale " << s.radius_scale << " radius_alpha " << s.radius_alpha << " vsl_samples "
+    << s.vsl_samples << " vsl_crease " << s.vsl_crease << " clamp " << s.clamp << " indirect_only "
+    << s.indirect_only << " max_depth " << s.max_depth << " light_shadow_res " << s.light_shadow_resolution
+    << " mrcs_mix " << s.mrcs_uniform_mix << " jitter_pass " << s.jitter_pass << " pixel_centres "
+    << s.pixel_centres << " area_samples " << s.area_samples << " env_samples " << s.env_samples << " shadow_res "
+    << s.shadow_resolution << " normal_offset " << s.normal_offset << " shadow_simplify " << s.shadow_simplify
+    << " shadow_cull " << s.shadow_cull << " shadow_memory " << s.shadow_memory;
+  return o.str();
 }
 
 glm::vec2 gbuffer_jitter(const RenderSettings& s, int sample) {

@@ -15,7 +15,21 @@ namespace vsl {
 
 const char* method_name(Method m);
 
+// Pixels [x0, x1) x [y0, y1) of an image.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int width() const { return x1 - x0; }
+  int height() const { return y1 - y0; }
+};
+
 struct RenderSettings;
+// The pixels a render writes: --crop's window of width x height (pbrt's
+// --cropwindow: ceil(x0 W) up to ceil(x1 W), and so in y), else all.
+PixelRect crop_rect(const RenderSettings& s);
+bool cropped(const RenderSettings& s);
+// Every setting that changes the image but the crop and the pass range, as
+// one line: parts of one image (tiles, pass ranges) must share it.
+std::string settings_key(const RenderSettings& s);
 // Where G-buffer sample k of a render lies in its pixels, in [0, 1)^2.
 glm::vec2 gbuffer_jitter(const RenderSettings& s, int sample);
 
@@ -76,6 +90,13 @@ struct RenderSettings {
   bool pixel_centres = false;
   int width = 512;
   int height = 512;
+  // --crop X0,X1,Y0,Y1 in fractions of the image (crop_rect). Every
+  // many-light render still traces, rows and clusters for the whole image,
+  // so a tile's pixels are exactly the whole render's.
+  double crop[4] = {0.0, 1.0, 0.0, 1.0};
+  // --passes A:B (pt, vsl-progressive): passes A to B - 1 of the spp-pass
+  // run, whose mean is the output; pass_end 0 = spp.
+  int pass_first = 0, pass_end = 0;
   int spp = 1;                 // jittered G-buffer samples per pixel
   std::uint64_t seed = 1;
   int area_samples = 64;       // shadow-mapped point samples over all area emitters
