@@ -87,6 +87,22 @@ MergedImage merge_parts(const std::vector<ImagePart>& parts) {
     tiles[{p.window.x, p.window.y, p.image.width, p.image.height}].push_back(r);
   }
 
+  // The tiles cover the image exactly once.
+  std::vector<const ImagePart*> owner(std::size_t(W) * H, nullptr);
+  for (const auto& [key, rs] : tiles) {
+    const ImagePart& p = *rs.front().part;
+    for (int y = p.window.y; y < p.window.y + p.image.height; ++y)
+      for (int x = p.window.x; x < p.window.x + p.image.width; ++x) {
+        const ImagePart*& o = owner[std::size_t(y) * W + x];
+        if (o) fail(p.path, ": ", tile_name(p.window, p.image), " overlaps ", o->path, "'s at pixel ", x, ",", y);
+        o = &p;
+      }
+  }
+  for (std::size_t i = 0; i < owner.size(); ++i)
+    if (!owner[i])
+      fail("merge: no part covers pixel ", i % std::size_t(W), ",", i / std::size_t(W), " of the ", W, "x", H,
+           " image (a tile is missing)");
+
   // Each tile's ranges: disjoint, and the same for every tile.
   std::vector<std::pair<int, int>> ranges;
   for (auto& [key, rs] : tiles) {
@@ -104,22 +120,6 @@ MergedImage merge_parts(const std::vector<ImagePart>& parts) {
       fail(rs.front().part->path, ": ", tile_name(rs.front().part->window, rs.front().part->image),
            " has other pass ranges than ", tiles.begin()->second.front().part->path, "'s tile");
   }
-
-  // The tiles cover the image exactly once.
-  std::vector<const ImagePart*> owner(std::size_t(W) * H, nullptr);
-  for (const auto& [key, rs] : tiles) {
-    const ImagePart& p = *rs.front().part;
-    for (int y = p.window.y; y < p.window.y + p.image.height; ++y)
-      for (int x = p.window.x; x < p.window.x + p.image.width; ++x) {
-        const ImagePart*& o = owner[std::size_t(y) * W + x];
-        if (o) fail(p.path, ": ", tile_name(p.window, p.image), " overlaps ", o->path, "'s at pixel ", x, ",", y);
-        o = &p;
-      }
-  }
-  for (std::size_t i = 0; i < owner.size(); ++i)
-    if (!owner[i])
-      fail("merge: no part covers pixel ", i % std::size_t(W), ",", i / std::size_t(W), " of the ", W, "x", H,
-           " image (a tile is missing)");
 
   MergedImage out;
   out.image = Image(W, H);

@@ -1,6 +1,7 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <gtest/gtest.h>
 
@@ -104,6 +105,41 @@ TEST(Exr, ReadsHalfChannelsWithOffsetDataWindow) {
     for (int c = 0; c < 3; ++c) EXPECT_EQ(got.rgba[4 * i + c], 0.25f * float(3 * i + c) - 1.0f);
     EXPECT_EQ(got.rgba[4 * i + 3], 1.0f);
   }
+}
+
+// A --crop tile: its data window inside the display window, read back
+// where it was put (and the header as OpenEXR itself sees it).
+TEST(Exr, WindowRoundTripsAsDataWindowInTheDisplayWindow) {
+  TempDir dir;
+  const std::string path = dir / "tile.exr";
+  const Image img = awkward_image(5, 3);
+  write_exr(path, img, {{"vsl:settings", "x"}}, false, ImageWindow{7, 2, 20, 10});
+  {
+    Imf::InputFile in(path.c_str());
+    EXPECT_EQ(in.header().displayWindow(), Imath::Box2i({0, 0}, {19, 9}));
+    EXPECT_EQ(in.header().dataWindow(), Imath::Box2i({7, 2}, {11, 4}));
+  }
+  ImageWindow w;
+  const Image got = read_exr(path, nullptr, &w);
+  EXPECT_EQ(w.x, 7);
+  EXPECT_EQ(w.y, 2);
+  EXPECT_EQ(w.full_width, 20);
+  EXPECT_EQ(w.full_height, 10);
+  ASSERT_EQ(got.width, 5);
+  ASSERT_EQ(got.height, 3);
+  for (std::size_t i = 0; i < img.rgba.size(); ++i)
+    if (i % 4 != 3) EXPECT_EQ(std::bit_cast<std::uint32_t>(got.rgba[i]), std::bit_cast<std::uint32_t>(img.rgba[i]));
+  // A whole image's window is itself.
+  write_exr(path, img);
+  read_exr(path, nullptr, &w);
+  EXPECT_EQ(w.x, 0);
+  EXPECT_EQ(w.full_width, 5);
+  EXPECT_EQ(w.full_height, 3);
+  // A window that does not fit is refused, naming the file.
+  const std::string bad = dir / "bad.exr";
+  EXPECT_NE(error_of([&] { write_exr(bad, img, {}, false, ImageWindow{16, 0, 20, 10}); }).find("bad.exr"),
+            std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(bad));
 }
 
 TEST(Exr, ReadErrorsNameTheFile) {
