@@ -28,3 +28,10 @@ gtest_discover_tests(vsl_tests
   DISCOVERY_TIMEOUT 60
   TEST_FILTER "BudgetCli.*"
   PROPERTIES ENVIRONMENT "VSL_VALIDATION=${VSL_TEST_VALIDATION}" RUN_SERIAL TRUE)
+# tools/farm.py on a local Dask cluster (a scheduler and two workers on
+# 127.0.0.1): tiles and pass ranges merged, a worker killed mid-part.
+add_test(NAME Farm.LocalClusterTilesPassesAndAKilledWorker
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/farm/farm_test.py --vsl $<TARGET_FILE:vsl>
+          --farm ${CMAKE_SOURCE_DIR}/tools/farm.py)
+set_tests_properties(Farm.LocalClusterTilesPassesAndAKilledWorker PROPERTIES
+  ENVIRONMENT "VSL_VALIDATION=${VSL_TEST_VALIDATION}" TIMEOUT 300)

@@ -15,8 +15,8 @@ and sends the EXR's bytes back, so no shared file system is needed. The parts
 are then joined by `vsl merge OUT.exr parts...`, which writes OUT.exr
 atomically: a failed run leaves OUT.exr as it was.
 
-A worker that dies is replaced by Dask (its parts run elsewhere); a part that
-fails is re-run up to --retries times.
+A part whose worker dies is run again on another worker (Dask does that by
+itself); a part that fails is re-run up to --retries times.
 
 On your own cluster (vsl must be built at the same absolute path on every
 worker, the --vsl path; scene files given by path must exist there too):
@@ -38,8 +38,8 @@ import uuid
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PASS_METHODS = ("pt", "vsl-progressive")
 # The farm sets these per part; settings that would clash are refused.
-OWNED = ("-o", "--png", "--crop", "--passes", "--stats", "--checkpoint",
-         "--time-limit", "--budget")
+OWNED = ("-o", "--output", "--png", "--crop", "--passes", "--stats",
+         "--checkpoint", "--time-limit", "--budget")
 
 
 class FarmError(Exception):
@@ -197,7 +197,7 @@ def run(args, settings):
                               key=f"vsl-part-{name}-{token}", pure=False,
                               retries=args.retries)
             futures[f] = name
-        start, done = time.monotonic(), 0
+        start, done, alone = time.monotonic(), 0, None
         with tempfile.TemporaryDirectory(prefix="vsl-farm-") as tmp:
             files, pending = [], set(futures)
             while pending:
@@ -213,11 +213,19 @@ def run(args, settings):
                 for gone in sorted(workers - now):
                     log(f"worker {gone} left; its parts run elsewhere")
                 workers = now
+                if workers:
+                    alone = None
+                elif alone is None:
+                    alone = time.monotonic()
+                elif time.monotonic() - alone > args.timeout:
+                    raise FarmError(f"every worker left; none came back "
+                                    f"within {args.timeout:g} s")
                 for f in finished:
                     if f.status != "finished":
                         client.cancel(list(pending))
-                        raise FarmError(f"part {futures[f]} failed: "
-                                        f"{error_text(f.exception())}")
+                        why = (error_text(f.exception())
+                               if f.status == "error" else f.status)
+                        raise FarmError(f"part {futures[f]} failed: {why}")
                     path = os.path.join(tmp, futures[f] + ".exr")
                     with open(path, "wb") as fh:
                         fh.write(f.result())
@@ -275,7 +283,8 @@ def parse(argv):
     p.add_argument("--retries", type=int, default=2,
                    help="re-runs of a failed part (default 2)")
     p.add_argument("--timeout", type=float, default=10.0,
-                   help="seconds to reach the scheduler and a worker")
+                   help="seconds to wait for the scheduler, and for a worker "
+                   "when there is none (default 10)")
     if "--" in argv:
         cut = argv.index("--")
         argv, settings = argv[:cut], argv[cut + 1:]
@@ -296,7 +305,7 @@ def main(argv):
     args, settings = parse(argv)
     try:
         run(args, settings)
-    except FarmError as e:
+    except (FarmError, OSError) as e:
         print(f"farm: error: {e}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:

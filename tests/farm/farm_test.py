@@ -9,8 +9,9 @@ failing part leaves the output untouched. Exit 0 = pass.
 
 The workers run with --no-nanny: a worker is then one process whose group
 holds it and its vsl child, so killing the group kills both, and the
-surviving worker re-runs the lost part. (Under a nanny the worker shares the
-nanny's group; killing just the worker would orphan its vsl.)
+surviving worker re-runs the lost part. (A nanny shares the worker's process
+group, so the group kill would take it too, and killing the worker process
+alone would leave its vsl running as an orphan.)
 """
 
 import argparse
@@ -27,9 +28,9 @@ VSL_SETTINGS = ["--res", "64x48", "--lights", "2000", "--cols", "100",
 PT_SETTINGS = ["--method", "pt", "--spp", "8", "--res", "48x36"]
 # About 1 s per tile on 2 cores, so the kill lands inside a part.
 SLOW_SETTINGS = ["--method", "pt", "--spp", "1024", "--res", "64x48"]
-# The merged mean of two 4-pass means differs from the 8-pass mean by a few
-# float32 roundings (relative ~1e-6 at most), i.e. relmse ~1e-12; a lost or
-# doubled pass gives ~1e-2.
+# The weighted mean of two 4-pass means differs from the 8-pass mean by a few
+# float32 roundings per pixel (relative error <~1e-6), so relmse <~1e-12; a
+# lost or doubled pass of pt noise is orders of magnitude above the bound.
 PT_RELMSE_BOUND = 1e-10
 
 
@@ -67,16 +68,20 @@ class Cluster:
     def add_worker(self, i):
         return self.spawn(f"worker{i}", [
             "dask-worker", "--scheduler-file", self.file, "--nthreads", "1",
-            "--no-nanny", "--no-dashboard", "--host", "127.0.0.1"])
+            "--no-nanny", "--no-dashboard", "--host", "127.0.0.1",
+            "--local-directory", os.path.join(self.tmp, "dask")])
 
     def client(self):
         if not hasattr(self, "_client"):
             import logging
             from distributed import Client
             logging.getLogger("distributed").setLevel(logging.ERROR)
-            with open(self.file) as f:
-                self._client = Client(json.load(f)["address"], timeout=30)
+            self._client = Client(self.address(), timeout=30)
         return self._client
+
+    def address(self):
+        with open(self.file) as f:
+            return json.load(f)["address"]
 
     def worker_count(self):
         return len(self.client().scheduler_info()["workers"])
@@ -120,14 +125,14 @@ def render(vsl, out, settings):
         raise Fail(f"vsl render failed: {r.stderr.strip()}")
 
 
-def farm_argv(ctx, out, flags, settings):
-    return [sys.executable, ctx.farm, "--scheduler-file", ctx.cluster.file,
-            "cornell-glossy", "-o", out, "--vsl", ctx.vsl, *flags,
-            "--", *settings]
+def farm_argv(ctx, out, flags, settings, where=None):
+    where = where or ["--scheduler-file", ctx.cluster.file]
+    return [sys.executable, ctx.farm, *where, "cornell-glossy", "-o", out,
+            "--vsl", ctx.vsl, *flags, "--", *settings]
 
 
-def farm(ctx, out, flags, settings):
-    r = subprocess.run(farm_argv(ctx, out, flags, settings),
+def farm(ctx, out, flags, settings, where=None):
+    r = subprocess.run(farm_argv(ctx, out, flags, settings, where),
                        capture_output=True, text=True)
     if r.returncode != 0:
         raise Fail(f"farm.py failed ({r.returncode}): {r.stderr.strip()}")
@@ -163,47 +168,30 @@ def test_tiles(ctx):
 
 
 def test_passes(ctx):
-    print("pt, 2 pass ranges vs one render:")
-    ref, out = ctx.path("pt_ref.exr"), ctx.path("pt_farm.exr")
+    print("pt, pass ranges vs one render (scheduler given by address):")
+    ref = ctx.path("pt_ref.exr")
     timed("one-machine render", lambda: render(ctx.vsl, ref, PT_SETTINGS))
-    timed("farm, 2 parts", lambda: farm(ctx, out, ["--passes", "2"], PT_SETTINGS))
-    m = compare(ctx.vsl, out, ref)
-    print(f"  rmse {m['rmse']!r}  relmse {m['relmse']!r}  (bound {PT_RELMSE_BOUND})")
-    if not m["relmse"] < PT_RELMSE_BOUND:
-        raise Fail(f"pass-merged pt image relmse {m['relmse']} >= {PT_RELMSE_BOUND}")
+    address = [ctx.cluster.address()]
+    for flags in (["--passes", "2"], ["--tiles", "2x1", "--passes", "2"]):
+        out = ctx.path("pt_farm.exr")
+        timed(f"farm {' '.join(flags)}",
+              lambda: farm(ctx, out, flags, PT_SETTINGS, address))
+        m = compare(ctx.vsl, out, ref)
+        print(f"  rmse {m['rmse']!r}  relmse {m['relmse']!r}  "
+              f"(bound {PT_RELMSE_BOUND})")
+        if not m["relmse"] < PT_RELMSE_BOUND:
+            raise Fail(f"farm {' '.join(flags)}: pt image relmse "
+                       f"{m['relmse']} >= {PT_RELMSE_BOUND}")
 
 
 def test_killed_worker(ctx):
     print("pt, 2x2 tiles, one worker killed mid-part:")
     ref, out = ctx.path("slow_ref.exr"), ctx.path("slow_farm.exr")
     timed("one-machine render", lambda: render(ctx.vsl, ref, SLOW_SETTINGS))
-    err = open(ctx.path("slow_farm.err"), "w+")
-    t = time.monotonic()
-    p = subprocess.Popen(farm_argv(ctx, out, ["--tiles", "2x2"], SLOW_SETTINGS),
-                         stdout=subprocess.DEVNULL, stderr=err)
-    try:
-        victim = None
-        while victim is None:
-            if p.poll() is not None or time.monotonic() - t > 30:
-                raise Fail("no worker started a vsl part before the farm ended")
-            for w in ctx.cluster.workers:
-                if children(w.pid):
-                    victim = w
-                    break
-            time.sleep(0.05)
-        time.sleep(0.3)  # well inside the part, not at its start
-        print(f"  killed worker pid {victim.pid} and its vsl "
-              f"{time.monotonic() - t:.2f} s in")
-        kill_group(victim, signal.SIGKILL)
-        victim.wait()
-        rc = p.wait(60)
-    finally:
-        if p.poll() is None:
-            p.kill()
-            p.wait()
-    print(f"  farm with the kill: {time.monotonic() - t:.2f} s")
-    err.seek(0)
-    stderr = err.read()
+    with open(ctx.path("slow_farm.err"), "w+") as err:
+        rc = kill_during_farm(ctx, out, err)
+        err.seek(0)
+        stderr = err.read()
     print("\n".join("    | " + line for line in stderr.splitlines()))
     if rc != 0:
         raise Fail(f"farm.py failed after the kill ({rc}): {stderr.strip()}")
@@ -217,8 +205,36 @@ def test_killed_worker(ctx):
     if m["rmse"] != 0.0:
         raise Fail(f"image after the kill differs (rmse {m['rmse']})")
     # Back to two workers for anything after this.
-    ctx.cluster.workers.append(ctx.cluster.add_worker(len(ctx.cluster.procs)))
+    ctx.cluster.workers.append(ctx.cluster.add_worker(len(ctx.cluster.workers)))
     ctx.cluster.client().wait_for_workers(2, timeout=30)
+
+
+def kill_during_farm(ctx, out, err):
+    """Runs the farm; SIGKILLs the first worker seen running vsl; farm's rc."""
+    t = time.monotonic()
+    p = subprocess.Popen(farm_argv(ctx, out, ["--tiles", "2x2"], SLOW_SETTINGS),
+                         stdout=subprocess.DEVNULL, stderr=err)
+    try:
+        victim = None
+        while victim is None:
+            if p.poll() is not None or time.monotonic() - t > 30:
+                raise Fail("no worker started a vsl part before the farm ended")
+            busy = [w for w in ctx.cluster.workers if children(w.pid)]
+            if busy:
+                time.sleep(0.3)  # well inside the part, not at its start
+                victim = next((w for w in busy if children(w.pid)), None)
+            time.sleep(0.05)
+        print(f"  killed worker pid {victim.pid} and its running vsl "
+              f"{time.monotonic() - t:.2f} s in")
+        kill_group(victim, signal.SIGKILL)
+        victim.wait()
+        rc = p.wait(60)
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    print(f"  farm with the kill: {time.monotonic() - t:.2f} s")
+    return rc
 
 
 def test_failure_keeps_output(ctx):
@@ -261,6 +277,9 @@ def main():
             return 1
     start = time.monotonic()
     with tempfile.TemporaryDirectory(prefix="vsl-farm-test-") as tmp:
+        # Workers', farm's and vsl's temp files (and a killed part's
+        # leftovers) all land here, and go with it.
+        os.environ["TMPDIR"] = tmp
         ctx = Context(vsl, farm_py, tmp)
         try:
             timed("cluster start (scheduler + 2 workers)", lambda: ctx.cluster.start(2))
