@@ -98,7 +98,9 @@ def main():
         lines += ["The reference's own noise (the relMSE between its two halves' mean and the truth, measured from "
                   "their difference) is subtracted from every relMSE: " +
                   ", ".join(f"{s} {v:.5f}" for s, v in noise) + ".", ""]
+    header_end = len(lines)
     os.makedirs(args.out, exist_ok=True)
+    best = {}  # (scene, method) -> the row with the largest speed-up
     for scene in scenes:
         rows = [s for s in summary if s["scene"] == scene]
         fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=110)
@@ -141,7 +143,19 @@ def main():
                 t_pt = interp_loglog([(e, t) for t, e in pt], r["relmse"], 0, 1)
                 lines.append(f"| {r['method']} | {r['label']} | {r['seconds']:.2f} | {r['relmse']:.5f} | {r['energy']:.3f} "
                              f"| {e_pt:.5f} | {r['relmse'] / e_pt:.2f} | {t_pt:.1f} | {t_pt / r['seconds']:.1f}x |")
+                k = (scene, r["method"])
+                if r["relmse"] > 0 and (k not in best or t_pt / r["seconds"] > best[k][2] / best[k][0]["seconds"]):
+                    best[k] = (r, e_pt, t_pt)
         lines.append("")
+    # The summary first: per scene and method, its configuration with the
+    # largest PT time to equal error over its own time.
+    summary_lines = ["## Best configuration per method", "",
+                     "| scene | method | configuration | time (s) | relMSE | PT relMSE at equal time | PT / method "
+                     "| PT time to equal error (s) | speed-up |", "|---|---|---|---|---|---|---|---|---|"]
+    for (scene, method), (r, e_pt, t_pt) in sorted(best.items()):
+        summary_lines.append(f"| {scene} | {method} | {r['label']} | {r['seconds']:.2f} | {r['relmse']:.5f} | {e_pt:.5f} "
+                             f"| {e_pt / r['relmse']:.1f} | {t_pt:.1f} | {t_pt / r['seconds']:.1f}x |")
+    lines[header_end:header_end] = summary_lines + [""]
     os.makedirs(os.path.dirname(args.table) or ".", exist_ok=True)
     with open(args.table + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
