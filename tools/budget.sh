@@ -5,15 +5,21 @@
 # --budget 2, 8 and 30 s on the sweep's scenes against the sweep at those times.
 # VSL_BUDGET_RES=512: no fit; --budget 20 and 60 s on kitchen, hall and
 # tableau against the 512x512 sweep (VSL_TRADEOFF_RES=512 bash
-# tools/tradeoff.sh first), into docs/budget-512.md.
+# tools/tradeoff.sh first), into docs/budget-512.md, and the sweep's plots
+# and docs/tradeoff-512.md with the budget's runs on them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/build.sh
 res=${VSL_BUDGET_RES:-128}
 if [ "$res" != 128 ]; then
+  status=0
   /usr/bin/python3 tools/budget_eval.py --res "$res" --sweeps "build/tradeoff-$res" \
-    --scenes "kitchen hall tableau" --budgets "20 60" --out "docs/budget-$res.md"
-  exit
+    --scenes "kitchen hall tableau" --budgets "20 60" --out "docs/budget-$res.md" \
+    --csv "build/tradeoff-$res/budget-runs.csv" || status=$?
+  # The sweep's plots and tables again, with the budget's runs on them.
+  /usr/bin/python3 tools/plot_tradeoff.py "build/tradeoff-$res"/tradeoff-*.csv "build/tradeoff-$res/budget-runs.csv" \
+    --out "docs/images/tradeoff-$res" --table "docs/tradeoff-$res.md"
+  exit $status
 fi
 /usr/bin/python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --doc docs/budget-model.md
 /usr/bin/python3 tools/budget_eval.py --out docs/budget.md

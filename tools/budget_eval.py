@@ -72,6 +72,7 @@ def main():
     ap.add_argument("--sweeps", default="build/tradeoff")
     ap.add_argument("--res", type=int, default=128)
     ap.add_argument("--out", default="docs/budget.md")
+    ap.add_argument("--csv", help="also write the runs in the sweep's CSV form (method 'budget'), for the plots")
     args = ap.parse_args()
     lines = ["# --budget against the tradeoff sweep", "",
              f"Made by `bash tools/budget.sh`: `vsl render SCENE --budget T --res {args.res}x{args.res} --pixel-centres` "
@@ -83,6 +84,7 @@ def main():
              "best fixed at T | its relMSE | ratio | within noise |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     ok = True
+    runs = []  # the sweep CSV's columns that plot_tradeoff.py reads
     with tempfile.TemporaryDirectory() as tmp:
         for scene in args.scenes.split():
             csv_path = os.path.join(args.sweeps, f"tradeoff-{scene}.csv")
@@ -95,7 +97,8 @@ def main():
                                 "--pixel-centres", "--quiet", "-o", exr, "--stats", js], check=True)
                 wall = time.monotonic() - t0
                 subprocess.run(["build/vsl", "compare", exr, ref, "--json", cj], check=True, stdout=subprocess.DEVNULL)
-                e = json.load(open(cj))["relmse"] - noise
+                metrics = json.load(open(cj))
+                e = metrics["relmse"] - noise
                 st = json.load(open(js))
                 passes = st.get("progressive", st.get("path_tracer", {})).get("passes", 0)
                 e_pt, rel_pt = pt_at(pts, T, 4096, noise > 0)
@@ -113,10 +116,21 @@ def main():
                 lines.append(f"| {scene} | {T:g} | {st['budget']['chosen']} | {pred:.3g} ({other:.3g}) | {passes} | {wall:.2f} | {wall / T:.2f} | "
                              f"{e:.5f} | {best[0]} | {best[1]:.5f} | {e / best[1]:.2f} | {'yes' if within else 'no'} |")
                 print(lines[-1], flush=True)
+                runs.append({"scene": scene, "method": "budget", "label": f"--budget {T:g}: {st['budget']['chosen']}",
+                             "seconds": wall, "relmse": metrics["relmse"],
+                             "luminance_ratio": metrics["luminance_ratio"], "device": st.get("device", ""),
+                             "reference_relmse": noise if noise > 0 else ""})
     with open(args.out + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(args.out + ".tmp", args.out)
     print(f"wrote {args.out}")
+    if args.csv:
+        with open(args.csv + ".tmp", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(runs[0].keys()) if runs else ["scene"])
+            w.writeheader()
+            w.writerows(runs)
+        os.replace(args.csv + ".tmp", args.csv)
+        print(f"wrote {args.csv}")
     return 0 if ok else 1
 
 

@@ -87,9 +87,9 @@ def main():
     summary = summarise(load(args.csv))
     scenes = sorted({s["scene"] for s in summary})
     colors = {"pt": "#444444", "vsl": "#d62728", "vsl-progressive": "#9467bd", "vpl-clamped": "#1f77b4",
-              "vpl": "#2ca02c"}
+              "vpl": "#2ca02c", "budget": "#ff7f0e"}
     names = {"pt": "path tracer (CPU)", "vsl": "VSL (GPU)", "vsl-progressive": "progressive VSL (GPU)",
-             "vpl-clamped": "clamped VPL (GPU)", "vpl": "VPL (GPU)"}
+             "vpl-clamped": "clamped VPL (GPU)", "vpl": "VPL (GPU)", "budget": "--budget T (tools/budget_eval.py)"}
     lines = ["# Speed against accuracy", "",
              "Made by `bash tools/tradeoff.sh`; relMSE against a converged path-traced reference, "
              "time of one render, medians over seeds. Device: " + (summary[0]["device"] if summary else "?") + ".", ""]
@@ -104,7 +104,7 @@ def main():
     for scene in scenes:
         rows = [s for s in summary if s["scene"] == scene]
         fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=110)
-        for method in ["pt", "vsl", "vsl-progressive", "vpl-clamped", "vpl"]:
+        for method in ["pt", "vsl", "vsl-progressive", "vpl-clamped", "vpl", "budget"]:
             pts = sorted((r["seconds"], r["relmse"], r["label"]) for r in rows if r["method"] == method)
             if not pts:
                 continue
@@ -114,6 +114,9 @@ def main():
                     c = sorted(p for p in pts if p[2].rsplit(", ", 1)[0] == cfg)
                     ax.plot([p[0] for p in c], [p[1] for p in c], "-s" if i == 0 else "--^", color=colors[method],
                             label=f"{names[method]}: {cfg}", markersize=4)
+            elif method == "budget":
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], "*", color=colors[method], label=names[method],
+                        markersize=11)
             elif method == "pt":
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], "-o", color=colors[method], label=names[method])
             else:
