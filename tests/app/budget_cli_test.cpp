@@ -49,7 +49,12 @@ TEST(BudgetCli, EndsWithinItsBudgetNoWorseThanTheFixedChoices) {
     const double e_pt = relmse(dir / "pt.exr", dir / "ref.exr"), e_vp = relmse(dir / "vp.exr", dir / "ref.exr");
     std::printf("%s, --budget 2: %s, %.2f s, relMSE %.5f; pt %.5f; vsl-progressive (defaults) %.5f\n", scene,
                 chosen.c_str(), total, e_budget, e_pt, e_vp);
-    EXPECT_LE(e_budget, 1.5 * std::min(e_pt, e_vp)) << scene << ": " << chosen;
+    // 2x: planning (context, calibrations, pilot; about 0.5 s of the 2 s
+    // under the validation layer) leaves the choice about 1.3x fewer passes
+    // than a fixed run, and two 32x32 hall renders' relMSE differ by up to
+    // 1.3x run to run (the fixed pt: 0.0165-0.0202). A wrong choice costs
+    // more: progressive on cornell-glossy is 3.9x pt's error.
+    EXPECT_LE(e_budget, 2.0 * std::min(e_pt, e_vp)) << scene << ": " << chosen;
   }
 }
 
