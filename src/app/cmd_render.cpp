@@ -173,7 +173,7 @@ int cmd_render(const Options& o) {
     j["resolution"] = {{"width", o.render.width}, {"height", o.render.height}};
     const PixelRect cr = crop_rect(rs);
     j["crop"] = {{"x0", cr.x0}, {"y0", cr.y0}, {"x1", cr.x1}, {"y1", cr.y1}};
-    if (progressive) j["pass_range"] = {rs.pass_first, rs.pass_end > 0 ? rs.pass_end : rs.spp};
+    if (progressive) j["pass_range"] = {rs.pass_first, pass_range_end(rs)};
     j["settings"] = {{"method", method_name(rs.method)},
                      {"spp", rs.spp},
                      {"seed", rs.seed},

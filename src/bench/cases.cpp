@@ -140,7 +140,7 @@ void add_rows_case(Context& ctx, const BenchConfig& cfg, RowsDevice device, int 
 // maps at 256^2, in three configurations: every triangle into every view
 // (the first round's renderer), culled per view, culled and simplified
 // (the defaults).
-void add_scale_case(Context& ctx, const BenchConfig& cfg, std::size_t triangles, const char* config) {
+void add_scale_case(Context& ctx, std::size_t triangles, const char* config) {
   const std::string name = "scale/tableau/triangles:" + std::to_string(triangles) + "/shadows:" + config;
   benchmark::RegisterBenchmark(name.c_str(), [&ctx, triangles, config](State& st) {
     Scene scene = load_scene("tableau");
@@ -333,10 +333,10 @@ void register_cases(Context& ctx, const BenchConfig& cfg) {
   }
   // Scale: shadow-map cost against triangles (docs/bench.md, "Scale").
   if (quick) {
-    add_scale_case(ctx, cfg, 20000, "simplified");
+    add_scale_case(ctx, 20000, "simplified");
   } else {
     for (std::size_t n : {3112, 25000, 100000, 400000})
-      for (const char* c : {"all", "culled", "simplified"}) add_scale_case(ctx, cfg, n, c);
+      for (const char* c : {"all", "culled", "simplified"}) add_scale_case(ctx, n, c);
   }
   add_host_cases(cfg);
 }

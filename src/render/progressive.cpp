@@ -37,7 +37,7 @@ RenderResult render_progressive(Renderer& renderer, const RenderSettings& s, con
   RunningMean mean;
   const PixelRect rect = crop_rect(s);
   mean.reset(rect.width(), rect.height());
-  const int first = s.pass_first, end = s.pass_end > 0 ? s.pass_end : s.spp;
+  const int first = s.pass_first, end = pass_range_end(s);
   if (first < 0 || first >= end || end > s.spp)
     fail("--passes ", first, ":", end, " is not a range of the ", s.spp, " passes");
   RenderResult out;

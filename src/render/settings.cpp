@@ -31,6 +31,8 @@ bool cropped(const RenderSettings& s) {
   return r.x0 != 0 || r.y0 != 0 || r.x1 != s.width || r.y1 != s.height;
 }
 
+int pass_range_end(const RenderSettings& s) { return s.pass_end > 0 ? s.pass_end : s.spp; }
+
 std::string settings_key(const RenderSettings& s) {
   std::ostringstream o;
   o.precision(9);

@@ -27,6 +27,8 @@ struct RenderSettings;
 // --cropwindow: ceil(x0 W) up to ceil(x1 W), and so in y), else all.
 PixelRect crop_rect(const RenderSettings& s);
 bool cropped(const RenderSettings& s);
+// --passes' end: pass_end, or spp when no range was given.
+int pass_range_end(const RenderSettings& s);
 // Every setting that changes the image but the crop and the pass range, as
 // one line: parts of one image (tiles, pass ranges) must share it.
 std::string settings_key(const RenderSettings& s);

@@ -13,6 +13,7 @@
 #include "support/process.h"
 
 namespace fs = std::filesystem;
+using vsl::test::expect_one_line_error;
 using vsl::test::run_vsl;
 
 namespace {
@@ -28,13 +29,6 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  // Exactly one line of output, starting "vsl: error:".
-  static void expect_one_line_error(const vsl::test::RunResult& r, const std::string& needle) {
-    EXPECT_EQ(r.status, 1) << r.output;
-    EXPECT_EQ(r.output.rfind("vsl: error: ", 0), 0u) << r.output;
-    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
-    EXPECT_NE(r.output.find(needle), std::string::npos) << "missing '" << needle << "' in: " << r.output;
-  }
   bool empty_dir() const { return fs::is_empty(dir_); }
   fs::path dir_;
 };

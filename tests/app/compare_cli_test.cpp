@@ -15,6 +15,7 @@
 #include "core/temp_dir.h"
 #include "support/process.h"
 
+using vsl::test::expect_one_line_error;
 using vsl::test::run_vsl;
 
 namespace {
@@ -32,12 +33,6 @@ class CompareCli : public ::testing::Test {
       }
     vsl::write_exr(image_, img);
     vsl::write_exr(ref_, ref);
-  }
-  static void expect_one_line_error(const vsl::test::RunResult& r, const std::string& needle) {
-    EXPECT_EQ(r.status, 1) << r.output;
-    EXPECT_EQ(r.output.rfind("vsl: error: ", 0), 0u) << r.output;
-    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
-    EXPECT_NE(r.output.find(needle), std::string::npos) << "missing '" << needle << "' in: " << r.output;
   }
   std::string pair() const { return image_ + " " + ref_; }
   vsl::test::TempDir dir_;

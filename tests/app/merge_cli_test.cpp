@@ -15,6 +15,7 @@
 #include "core/temp_dir.h"
 #include "support/process.h"
 
+using vsl::test::expect_one_line_error;
 using vsl::test::run_vsl;
 
 namespace {
@@ -58,12 +59,6 @@ class MergeCli : public ::testing::Test {
     std::string cmd = "merge " + out;
     for (const std::string& p : parts) cmd += " " + p;
     return run_vsl(cmd);
-  }
-  static void expect_one_line_error(const vsl::test::RunResult& r, const std::string& needle) {
-    EXPECT_EQ(r.status, 1) << r.output;
-    EXPECT_EQ(r.output.rfind("vsl: error: ", 0), 0u) << r.output;
-    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
-    EXPECT_NE(r.output.find(needle), std::string::npos) << "missing '" << needle << "' in: " << r.output;
   }
   // Uneven tiles: 0.37 x 48 = 17.76 -> pixel 18, 0.61 x 36 = 21.96 -> 22.
   std::vector<std::string> tiles(const std::string& settings, const std::string& extra = "") {

@@ -108,7 +108,9 @@ TEST(ViewCli, BudgetChoosesAndStopsRefining) {
   // Each batch began within the budget.
   const auto& conv = j["convergence"];
   ASSERT_EQ(int(conv.size()), batches);
-  if (batches > 1) EXPECT_LE(conv[batches - 2]["seconds"].get<double>(), 1.0);
+  if (batches > 1) {
+    EXPECT_LE(conv[batches - 2]["seconds"].get<double>(), 1.0);
+  }
 }
 
 TEST(ViewCli, PrintedCameraReproducesTheViewWithRender) {

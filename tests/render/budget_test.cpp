@@ -18,7 +18,7 @@ namespace {
 // Images of value r plus Gaussian noise of sigma: var / (r^2 + 0.01) is
 // sigma^2 / (r^2 + 0.01), within the estimate's sampling error.
 TEST(Budget, PassVarianceMatchesKnownNoise) {
-  for (const auto [r, sigma] : {std::pair{1.0f, 0.3f}, std::pair{0.2f, 0.5f}}) {
+  for (const auto& [r, sigma] : {std::pair{1.0f, 0.3f}, std::pair{0.2f, 0.5f}}) {
     Pcg32 rng(5, 3);
     std::vector<Image> passes;
     for (int k = 0; k < 16; ++k) {

@@ -2,10 +2,13 @@
 // combined output.
 #pragma once
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <gtest/gtest.h>
 
 namespace vsl::test {
 
@@ -39,6 +42,15 @@ inline RunResult run_command(const std::string& cmd) {
   const int st = pclose(p);
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
   return r;
+}
+
+// A user error as vsl reports one: exit 1, exactly one line of output,
+// starting "vsl: error:", naming `needle`.
+inline void expect_one_line_error(const RunResult& r, const std::string& needle) {
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(r.output.rfind("vsl: error: ", 0), 0u) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find(needle), std::string::npos) << "missing '" << needle << "' in: " << r.output;
 }
 
 }  // namespace vsl::test
