@@ -186,6 +186,35 @@ VSL_INLINE float brdf_pdf(BrdfParams p, Frame f, vec3 w_o, vec3 w_i) {
   return pdf;
 }
 
+// brdf_eval and brdf_pdf at once, sharing h, D and the view's Smith term;
+// ps = specular_probability(p, n . w_o), which depends on the view only.
+VSL_INLINE vec3 brdf_eval_pdf(BrdfParams p, Frame f, vec3 w_o, vec3 w_i, float ps, OUT(float) pdf) {
+  pdf = 0.0f;
+  float nl = dot(f.n, w_i);
+  float nv = dot(f.n, w_o);
+  if (nl <= 0.0f || nv <= 0.0f) return vec3(0.0f);
+  // nl, nv > 0 keep w_o + w_i away from 0.
+  vec3 h = normalize(w_o + w_i);
+  float vh = clamp(dot(w_o, h), 0.0f, 1.0f);
+  float tv = dot(f.t, w_o);
+  float bv = dot(f.b, w_o);
+  float d = ggx_d(dot(f.t, h), dot(f.b, h), dot(f.n, h), p.alpha_t, p.alpha_b);
+  // The view's |(at tv, ab bv, nv)|: in the Smith V and in G1(w_o).
+  float len_v = length(vec3(p.alpha_t * tv, p.alpha_b * bv, nv));
+  float len_l = length(vec3(p.alpha_t * dot(f.t, w_i), p.alpha_b * dot(f.b, w_i), nl));
+  float v = 0.5f / max(nl * len_v + nv * len_l, 1e-30f);
+  float g1 = 2.0f * nv / (nv + len_v);
+  pdf = (1.0f - ps) * nl * float(VSL_INV_PI) + ps * g1 * d / (4.0f * nv);
+  float specular = d * v;
+  float schlick = schlick_weight(vh);
+  vec3 diffuse = p.base_color * float(VSL_INV_PI);
+  vec3 f_metal = p.base_color + (vec3(1.0f) - p.base_color) * schlick;
+  vec3 f_diel = p.dielectric_f0 + (vec3(p.dielectric_f90) - p.dielectric_f0) * schlick;
+  vec3 dielectric = mix(diffuse, vec3(specular), f_diel);
+  vec3 metal = f_metal * specular;
+  return mix(dielectric, metal, p.metallic);
+}
+
 // Samples w_i with density brdf_pdf; u in [0,1)^3 (x picks the lobe). Returns
 // false when the sample falls below the horizon (it then carries no weight).
 VSL_INLINE bool brdf_sample(BrdfParams p, Frame f, vec3 w_o, vec3 u, OUT(vec3) w_i) {

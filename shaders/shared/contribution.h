@@ -22,9 +22,9 @@ VSL_INLINE vec3 light_contribution(Receiver r, LightEval e, uint stream, int met
   // Bounce-0 records are exact samples of the direct light: never clamped
   // and never diffuse-only.
   bool direct = e.L.extra.z < 0.5f;
-  if (method == METHOD_VPL) return vpl_contribution(r, e.L, false, 0.0f);
+  if (method == METHOD_VPL) return vpl_contribution(r, e, false, 0.0f);
   if (method == METHOD_VPL_CLAMPED)
-    return direct ? vpl_contribution(r, e.L, false, 0.0f) : vpl_contribution(r, e.L, true, clamp_max);
+    return direct ? vpl_contribution(r, e, false, 0.0f) : vpl_contribution(r, e, true, clamp_max);
   vec3 axis;
   float sin2 = vsl_cone(r, e.L, axis);
   uint m = vsl_sample_count(r, e, sin2, multiplier);

@@ -30,6 +30,15 @@ inline float inversesqrt(float x) { return 1.0f / std::sqrt(x); }
 #define VSL_INLINE
 #endif
 
+// A branch that only the CPU takes, around work whose result the code after
+// it discards anyway: lavapipe runs both sides of every branch, and there
+// the masking would cost more than the skipped work saves.
+#ifdef __cplusplus
+#define VSL_CPU_IF(c) if (c)
+#else
+#define VSL_CPU_IF(c)
+#endif
+
 #define VSL_PI 3.14159265358979323846
 #define VSL_INV_PI 0.31830988618379067154
 

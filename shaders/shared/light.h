@@ -60,28 +60,43 @@ VSL_INLINE float spot_integral(float cos_inner, float cos_outer) {
 
 // A light unpacked once for many evaluations: its BRDF and frame are built
 // here, not per sample (they cost a cos, a sin and a normalisation).
+// An area emitter's point is a surface light whose BRDF is a white Lambert
+// seen from its normal (f cos = cos / pi, the VL_AREA lobe), so the VSL
+// estimator evaluates and samples both kinds by the same code.
 struct LightEval {
   VslLight L;
   int kind;
   vec3 n;
   BrdfParams brdf;
   Frame frame;
+  vec3 w_in;        // the BRDF's view direction: L.w_in, or n for VL_AREA
+  float spec_prob;  // specular_probability(brdf, n . w_in), for sampling and pdfs
 };
+
+// Whether the light's lobe is a BRDF (VL_SURFACE, and VL_AREA as a Lambert).
+VSL_INLINE bool light_has_brdf(int kind) { return kind == VL_SURFACE || kind == VL_AREA; }
 
 VSL_INLINE LightEval light_eval(VslLight L) {
   LightEval e;
   e.L = L;
   e.kind = light_kind(L);
   e.n = vec3(L.n_kind);
+  e.w_in = e.n;
   if (e.kind == VL_SURFACE) {
     e.brdf = light_brdf(L);
     e.frame = light_frame(L);
+    e.w_in = vec3(L.w_in);
+  } else if (e.kind == VL_AREA) {
+    e.brdf = make_brdf_params(vec3(1.0f), 0.0f, 1.0f, 0.0f, 1.5f, 0.0f, vec3(0.0f));
+    e.frame.n = e.n;
+    orthonormal_basis(e.n, e.frame.t, e.frame.b);
   } else {
     e.brdf = make_brdf_params(vec3(0.0f), 0.0f, 1.0f, 0.0f, 1.5f, 0.0f, vec3(0.0f));
     e.frame.t = vec3(1.0f, 0.0f, 0.0f);
     e.frame.b = vec3(0.0f, 1.0f, 0.0f);
     e.frame.n = vec3(0.0f, 0.0f, 1.0f);
   }
+  e.spec_prob = specular_probability(e.brdf, dot(e.frame.n, e.w_in));
   return e;
 }
 
@@ -91,7 +106,7 @@ VSL_INLINE LightEval light_eval(VslLight L) {
 struct PackedLightEval {
   vec4 base_metallic;   // brdf.base_color, brdf.metallic
   vec4 alphas_f90;      // brdf.alpha_t, brdf.alpha_b, brdf.dielectric_f90, kind
-  vec4 f0;              // brdf.dielectric_f0
+  vec4 f0;              // brdf.dielectric_f0, spec_prob
   vec4 frame_t;
   vec4 frame_b;
   vec4 frame_n;
@@ -101,7 +116,7 @@ VSL_INLINE PackedLightEval pack_light_eval(LightEval e) {
   PackedLightEval p;
   p.base_metallic = vec4(e.brdf.base_color, e.brdf.metallic);
   p.alphas_f90 = vec4(e.brdf.alpha_t, e.brdf.alpha_b, e.brdf.dielectric_f90, float(e.kind));
-  p.f0 = vec4(e.brdf.dielectric_f0, 0.0f);
+  p.f0 = vec4(e.brdf.dielectric_f0, e.spec_prob);
   p.frame_t = vec4(e.frame.t, 0.0f);
   p.frame_b = vec4(e.frame.b, 0.0f);
   p.frame_n = vec4(e.frame.n, 0.0f);
@@ -123,6 +138,8 @@ VSL_INLINE LightEval unpack_light_eval(VslLight L, PackedLightEval p) {
   e.frame.t = vec3(p.frame_t);
   e.frame.b = vec3(p.frame_b);
   e.frame.n = vec3(p.frame_n);
+  e.w_in = e.kind == VL_SURFACE ? vec3(L.w_in) : e.n;
+  e.spec_prob = p.f0.w;
   return e;
 }
 
@@ -136,53 +153,14 @@ VSL_INLINE vec3 emission_lobe(LightEval e, vec3 w_out, bool diffuse_only) {
   float c = dot(e.n, w_out);
   if (e.kind == VL_SURFACE) {
     if (c <= 0.0f) return vec3(0.0f);
-    if (diffuse_only) return brdf_eval_diffuse(e.brdf, e.frame, vec3(e.L.w_in), w_out) * c;
-    return brdf_eval(e.brdf, e.frame, vec3(e.L.w_in), w_out) * c;
+    if (diffuse_only) return brdf_eval_diffuse(e.brdf, e.frame, e.w_in, w_out) * c;
+    return brdf_eval(e.brdf, e.frame, e.w_in, w_out) * c;
   }
   if (e.kind == VL_AREA) return vec3(max(c, 0.0f) * float(VSL_INV_PI));
   if (e.kind == VL_POINT) return vec3(0.25f * float(VSL_INV_PI));
   if (e.kind == VL_SPOT)
     return vec3(spot_attenuation(e.n, e.L.base.x, e.L.base.y, w_out) / spot_integral(e.L.base.x, e.L.base.y));
   return vec3(0.0f);  // directional lights have no point lobe
-}
-
-// Density over directions of emission_sample, and the sampler itself.
-VSL_INLINE float emission_pdf(LightEval e, vec3 w_out) {
-  if (e.kind == VL_SURFACE) return brdf_pdf(e.brdf, e.frame, vec3(e.L.w_in), w_out);
-  if (e.kind == VL_AREA) return max(dot(e.n, w_out), 0.0f) * float(VSL_INV_PI);
-  if (e.kind == VL_POINT) return 0.25f * float(VSL_INV_PI);
-  if (e.kind == VL_SPOT) {
-    float s2 = 1.0f - e.L.base.y * e.L.base.y;  // sin^2 of the outer angle
-    return cone_contains(e.n, s2, w_out) && e.L.base.y > 0.0f ? cone_pdf(s2) : 0.0f;
-  }
-  return 0.0f;
-}
-
-VSL_INLINE bool emission_sample(LightEval e, vec3 u, OUT(vec3) w_out) {
-  vec3 n = e.n;
-  w_out = n;
-  if (e.kind == VL_SURFACE) return brdf_sample(e.brdf, e.frame, vec3(e.L.w_in), u, w_out);
-  if (e.kind == VL_AREA) {
-    vec3 t;
-    vec3 b;
-    orthonormal_basis(n, t, b);
-    float r = sqrt(u.y);
-    float phi = 2.0f * float(VSL_PI) * u.z;
-    w_out = normalize(t * (r * cos(phi)) + b * (r * sin(phi)) + n * sqrt(max(0.0f, 1.0f - u.y)));
-    return true;
-  }
-  if (e.kind == VL_POINT) {
-    float z = 1.0f - 2.0f * u.y;
-    float r = sqrt(max(0.0f, 1.0f - z * z));
-    float phi = 2.0f * float(VSL_PI) * u.z;
-    w_out = vec3(r * cos(phi), r * sin(phi), z);
-    return true;
-  }
-  if (e.kind == VL_SPOT && e.L.base.y > 0.0f) {
-    w_out = cone_sample(n, 1.0f - e.L.base.y * e.L.base.y, vec2(u.y, u.z));
-    return true;
-  }
-  return false;
 }
 
 // The integrand of both estimators for direction w from x toward the light:
@@ -199,7 +177,6 @@ VSL_INLINE vec3 light_integrand(Receiver r, LightEval e, vec3 w, bool diffuse_on
 VSL_INLINE vec3 emission_lobe(VslLight L, vec3 w_out, bool diffuse_only) {
   return emission_lobe(light_eval(L), w_out, diffuse_only);
 }
-VSL_INLINE float emission_pdf(VslLight L, vec3 w_out) { return emission_pdf(light_eval(L), w_out); }
 VSL_INLINE vec3 light_integrand(Receiver r, VslLight L, vec3 w, bool diffuse_only) {
   return light_integrand(r, light_eval(L), w, diffuse_only);
 }

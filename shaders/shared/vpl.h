@@ -10,7 +10,8 @@ VSL_BEGIN
 // clamp_max <= 0 disables the clamp. The clamp scales the whole RGB value
 // so that its largest channel is at most clamp_max (hue is kept). Visibility
 // is the caller's (shadow map or ray).
-VSL_INLINE vec3 vpl_contribution(Receiver r, VslLight L, bool diffuse_only, float clamp_max) {
+VSL_INLINE vec3 vpl_contribution(Receiver r, LightEval e, bool diffuse_only, float clamp_max) {
+  VslLight L = e.L;
   vec3 phi = vec3(L.phi);
   if (light_kind(L) == VL_DIRECTIONAL) {
     // Parallel light: Phi spread over a disk of radius extra.w.
@@ -25,12 +26,16 @@ VSL_INLINE vec3 vpl_contribution(Receiver r, VslLight L, bool diffuse_only, floa
   float d2 = dot(d, d);
   if (d2 <= 0.0f) return vec3(0.0f);
   vec3 w = d * inversesqrt(d2);
-  vec3 c = phi * light_integrand(r, L, w, diffuse_only) / d2;
+  vec3 c = phi * light_integrand(r, e, w, diffuse_only) / d2;
   if (clamp_max > 0.0f) {
     float m = max3(c);
     if (m > clamp_max) c *= clamp_max / m;
   }
   return c;
+}
+
+VSL_INLINE vec3 vpl_contribution(Receiver r, VslLight L, bool diffuse_only, float clamp_max) {
+  return vpl_contribution(r, light_eval(L), diffuse_only, clamp_max);
 }
 
 VSL_END

@@ -62,11 +62,6 @@ VSL_INLINE uint vsl_sample_count(Receiver r, VslLight L, float sin2_a, float mul
   return vsl_sample_count(r, light_eval(L), sin2_a, multiplier);
 }
 
-// Balance-heuristic weight denominator for a direction already in the cone.
-VSL_INLINE float vsl_pdf_sum(Receiver r, LightEval e, vec3 w, float pdf_cone) {
-  return pdf_cone + brdf_pdf(r.brdf, r.frame, r.w_o, w) + emission_pdf(e, -w);
-}
-
 // The authors' crease normalisation (vsl.fx, effectiveLightArea): where
 // the receiver's plane cuts the light's disc (radius r in the light's tangent
 // plane), Phi is divided by the part of the disc on the centre's side of the
@@ -88,66 +83,161 @@ VSL_INLINE float vsl_light_area(Receiver r, LightEval e) {
   return radius * radius * (t * sqrt(max(1.0f - t * t, 0.0f)) + asin(t) + 0.5f * float(VSL_PI));
 }
 
+// The authors' early-out on facing (vsl.fx): a light and a receiver that
+// face away from each other as seen from the sphere's centre exchange
+// nothing. The sphere reaches past both planes, so without it a light on
+// one side of a thin wall (or on the top of a shelf, or around a convex
+// edge) lights the other side whenever the receiver is within r. The
+// margin (VSL_FACING_MARGIN of the distance) keeps rounding from letting
+// pairs on one zero-thickness surface (a light on a roof's top, a receiver
+// on the ceiling under it) through: their integrand is not zero. Only
+// lights on surfaces (and area emitters) have a plane to face with.
+VSL_INLINE bool vsl_facing(Receiver r, VslLight L) {
+  if (!light_has_brdf(light_kind(L)) || !(L.p_radius.w > 0.0f)) return true;
+  vec3 to_light = vec3(L.p_radius) - r.x;
+  float margin = float(VSL_FACING_MARGIN) * length(to_light);
+  return dot(r.frame.n, to_light) > margin && dot(vec3(L.n_kind), to_light) < -margin;
+}
+
+// One direction of strategy s for u in [0,1)^3: 0, uniform in the cone
+// (u.xy); 1, the receiver's BRDF; 2, the light's lobe, reversed (the BRDF
+// strategies: u.x picks the lobe, GGX visible normals or cosine from u.yz).
+// The three share one frame, one sin/cos and one normalisation: a CPU
+// driver runs every branch of a shader, so the shader must hold one sampler,
+// not three. False when a BRDF sample falls below its horizon or outside
+// the cone (it then carries no weight). Strategy 0 equals cone_sample.
+VSL_INLINE bool vsl_direction(Receiver r, float ps_r, LightEval e, vec3 axis, float sin2, int s,
+                              vec3 u, OUT(vec3) w) {
+  bool light_side = s == 2;
+  BrdfParams p = light_side ? e.brdf : r.brdf;
+  Frame f = light_side ? e.frame : r.frame;
+  vec3 w_o = light_side ? e.w_in : r.w_o;
+  float ps = light_side ? e.spec_prob : ps_r;
+  bool cone = s == 0;
+  bool vndf = !cone && u.x < ps;
+  vec3 t = f.t;
+  vec3 b = f.b;
+  vec3 n = f.n;
+  if (cone) {
+    orthonormal_basis(axis, t, b);
+    n = axis;
+  }
+  float omc_a = cone_one_minus_cos(sin2);
+  float omc = u.x * omc_a;
+  // (rho, z): the cone's (sin, cos) of theta, or the disk radius of the
+  // cosine and VNDF samplers and the cosine sample's height.
+  float rho = cone ? sqrt(max(omc * (2.0f - omc), 0.0f)) : sqrt(u.y);
+  float z = cone ? 1.0f - omc : sqrt(max(0.0f, 1.0f - u.y));
+  float phi = 2.0f * float(VSL_PI) * (cone ? u.y : u.z);
+  float p1 = rho * cos(phi);
+  float p2 = rho * sin(phi);
+  vec3 local = vec3(p1, p2, z);
+  float nv = dot(n, w_o);
+  if (vndf) {
+    // sample_ggx_vndf on the same disk point.
+    vec3 vh = normalize(vec3(p.alpha_t * dot(t, w_o), p.alpha_b * dot(b, w_o), nv));
+    float lensq = vh.x * vh.x + vh.y * vh.y;
+    vec3 t1 = lensq > 1e-14f ? vec3(-vh.y, vh.x, 0.0f) * inversesqrt(lensq) : vec3(1.0f, 0.0f, 0.0f);
+    vec3 t2 = cross(vh, t1);
+    float sh = 0.5f * (1.0f + vh.z);
+    float q2 = (1.0f - sh) * sqrt(max(0.0f, 1.0f - p1 * p1)) + sh * p2;
+    vec3 nh = t1 * p1 + t2 * q2 + vh * sqrt(max(0.0f, 1.0f - p1 * p1 - q2 * q2));
+    local = normalize(vec3(p.alpha_t * nh.x, p.alpha_b * nh.y, max(1e-7f, nh.z)));
+  }
+  w = normalize(t * local.x + b * local.y + n * local.z);
+  if (vndf) w = normalize(2.0f * dot(w_o, w) * w - w_o);
+  if (cone) {
+    w = cone_rim_fix(axis, sin2, w);
+    return true;
+  }
+  bool above = nv > 0.0f && dot(f.n, w) > 0.0f;
+  if (light_side) w = -w;
+  return above && cone_contains(axis, sin2, w);
+}
+
 // The VSL contribution without visibility. `samples` iterations (see
 // vsl_sample_count); `stream` selects the deterministic sample sequence (the
 // caller hashes pixel, light and seed into it); `crease`: normalise by
-// vsl_light_area instead of pi r^2.
+// vsl_light_area instead of pi r^2. Every case is one loop over single
+// directions, each costing one BRDF evaluation per side:
+//   - a directional light, a VPL (r = 0) and a far cone (sin^2 a <=
+//     VSL_FAR_SIN2): one direction, the centre's (F(w_c) Omega for the cone);
+//   - a cone much narrower than both lobes: `samples` uniform cone samples;
+//   - otherwise `samples` rounds of the three strategies (two for point and
+//     spot lights, whose lobes are not sampled) under the balance heuristic.
 VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint stream, bool crease) {
   VslLight L = e.L;
-  if (e.kind == VL_DIRECTIONAL) return vpl_contribution(r, L, false, 0.0f);
   float radius = L.p_radius.w;
+  bool directional = e.kind == VL_DIRECTIONAL;
   vec3 axis;
   float sin2 = vsl_cone(r, L, axis);
-  // r = 0 is the VPL itself.
-  if (!(radius > 0.0f)) return vpl_contribution(r, L, false, 0.0f);
-  // The authors' early-out on facing (vsl.fx): a light and a receiver that
-  // face away from each other as seen from the sphere's centre exchange
-  // nothing. The sphere reaches past both planes, so without it a light on
-  // one side of a thin wall (or on the top of a shelf, or around a convex
-  // edge) lights the other side whenever the receiver is within r. The
-  // margin (VSL_FACING_MARGIN of the distance) keeps rounding from letting
-  // pairs on one zero-thickness surface (a light on a roof's top, a receiver
-  // on the ceiling under it) through: their integrand is not zero.
-  if (e.kind == VL_SURFACE || e.kind == VL_AREA) {
-    vec3 to_light = vec3(L.p_radius) - r.x;
-    float margin = float(VSL_FACING_MARGIN) * length(to_light);
-    if (dot(r.frame.n, to_light) <= margin || dot(e.n, to_light) >= -margin) return vec3(0.0f);
-  }
-  vec3 phi = vec3(L.phi);
-  float norm = 1.0f / (crease ? vsl_light_area(r, e) : float(VSL_PI) * radius * radius);
   float omega = cone_solid_angle(sin2);
-  if (sin2 <= float(VSL_FAR_SIN2)) return phi * norm * omega * light_integrand(r, e, axis, false);
-
+  vec3 to_light = vec3(L.p_radius) - r.x;
+  float scale;
+  bool single = true;
+  bool mis = false;
+  if (directional) {
+    // Parallel light: Phi spread over a disk of radius extra.w.
+    axis = -e.n;
+    sin2 = 0.0f;
+    scale = 1.0f / max(float(VSL_PI) * L.extra.w * L.extra.w, 1e-30f);
+  } else if (!(radius > 0.0f)) {
+    // r = 0 is the VPL itself.
+    float d2 = dot(to_light, to_light);
+    scale = d2 > 0.0f ? 1.0f / d2 : 0.0f;
+  } else {
+    scale = 1.0f / (crease ? vsl_light_area(r, e) : float(VSL_PI) * radius * radius);
+    if (!vsl_facing(r, L)) return vec3(0.0f);
+    single = sin2 <= float(VSL_FAR_SIN2);
+    mis = !single && !(omega < float(VSL_CONE_ONLY) * vsl_lobe_min(r, e));
+    scale *= mis ? 1.0f / float(max(samples, 1u)) : omega / float(single ? 1u : max(samples, 1u));
+  }
+  uint strategies = light_has_brdf(e.kind) ? 3u : 2u;
+  uint n = single ? 1u : (mis ? strategies * samples : samples);
   float pdf_cone = 1.0f / omega;
+  // Only the balance heuristic needs the receiver's lobe choice and the
+  // BRDF strategies' offsets (a CPU skips them, a CPU driver's shader not).
+  float ps_r = mis ? specular_probability(r.brdf, dot(r.frame.n, r.w_o)) : 0.0f;
   vec3 off_c = hash_unit3(stream);
-  if (omega < float(VSL_CONE_ONLY) * vsl_lobe_min(r, e)) {
-    vec3 sum1 = vec3(0.0f);
-    for (uint k = 0u; k < samples; ++k)
-      sum1 += light_integrand(r, e, cone_sample(axis, sin2, vec2(r3_point(k, off_c))), false);
-    return phi * norm * omega * sum1 / float(max(samples, 1u));
-  }
-  vec3 off_x = hash_unit3(stream ^ 0x68bc21ebu);
-  vec3 off_p = hash_unit3(stream ^ 0x02e5be93u);
+  vec3 off_x = mis ? hash_unit3(stream ^ 0x68bc21ebu) : off_c;
+  vec3 off_p = mis ? hash_unit3(stream ^ 0x02e5be93u) : off_c;
   vec3 sum = vec3(0.0f);
-  for (uint k = 0u; k < samples; ++k) {
-    // 1. Uniform in the cone.
-    vec3 w = cone_sample(axis, sin2, vec2(r3_point(k, off_c)));
-    vec3 f = light_integrand(r, e, w, false);
-    if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, e, w, pdf_cone);
-    // 2. The receiver's BRDF, rejected outside the cone.
-    if (brdf_sample(r.brdf, r.frame, r.w_o, r3_point(k, off_x), w) && cone_contains(axis, sin2, w)) {
-      f = light_integrand(r, e, w, false);
-      if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, e, w, pdf_cone);
+  uint k = 0u;
+  int s = 0;
+  for (uint i = 0u; i < n; ++i) {
+    vec3 u = r3_point(k, s == 0 ? off_c : (s == 1 ? off_x : off_p));
+    if (single) u.x = 0.0f;  // the centre's direction
+    vec3 w;
+    bool ok = vsl_direction(r, ps_r, e, axis, sin2, s, u, w);
+    // F(w) = f_x cos_x lobe_p(-w), and the BRDF strategies' densities at w.
+    float cx = dot(r.frame.n, w);
+    float cp = -dot(e.n, w);
+    bool has_brdf = light_has_brdf(e.kind);
+    vec3 f = vec3(0.0f);
+    float pdf_x = 0.0f;
+    float pdf_p = 0.0f;
+    VSL_CPU_IF(ok && cx > 0.0f && (cp > 0.0f || !has_brdf)) {
+      f = brdf_eval_pdf(r.brdf, r.frame, r.w_o, w, ps_r, pdf_x) * max(cx, 0.0f);
+      vec3 lobe = brdf_eval_pdf(e.brdf, e.frame, e.w_in, -w, e.spec_prob, pdf_p) * max(cp, 0.0f);
+      if (!has_brdf) {
+        lobe = directional ? vec3(1.0f) : emission_lobe(e, -w, false);
+        pdf_p = 0.0f;
+      }
+      f *= lobe;
     }
-    // 3. The light's lobe, reversed, rejected outside the cone.
-    vec3 w_out;
-    if (emission_sample(e, r3_point(k, off_p), w_out) && cone_contains(axis, sin2, -w_out)) {
-      w = -w_out;
-      f = light_integrand(r, e, w, false);
-      if (f.x > 0.0f || f.y > 0.0f || f.z > 0.0f) sum += f / vsl_pdf_sum(r, e, w, pdf_cone);
+    float weight = mis ? 1.0f / (pdf_cone + pdf_x + pdf_p) : 1.0f;
+    if (ok) sum += f * weight;
+    if (mis) {
+      s += 1;
+      if (uint(s) == strategies) {
+        s = 0;
+        k += 1u;
+      }
+    } else {
+      k += 1u;
     }
   }
-  return phi * norm * sum / float(max(samples, 1u));
+  return vec3(L.phi) * scale * sum;
 }
 
 VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint stream) {

@@ -62,6 +62,9 @@ ReducedMatrix rows_on_host(const Scene& scene, const RayScene& rays, const std::
     normals[i] = sp.ng;
     hit_any[i] = 1;
   });
+  // Each light's BRDF and frame once, not once per row.
+  std::vector<shader::LightEval> evals(lights.size());
+  tbb::parallel_for(std::size_t(0), lights.size(), [&](std::size_t j) { evals[j] = shader::light_eval(lights[j]); });
   Progress progress("render: rows", long(m.rows), s.quiet);
   const uint32_t rows_per_step = 16;  // progress between steps (Progress is not thread-safe)
   for (uint32_t first = 0; first < m.rows; first += rows_per_step) {
@@ -77,7 +80,7 @@ ReducedMatrix rows_on_host(const Scene& scene, const RayScene& rays, const std::
         glm::vec3* row = &m.rgb[std::size_t(i) * m.cols];
         for (uint32_t j = j0; j < j1; ++j) {
           const shader::VslLight& L = lights[j];
-          const glm::vec3 c = shader::light_contribution(receivers[i], L, shader::light_stream(pixel, j, seed), method,
+          const glm::vec3 c = shader::light_contribution(receivers[i], evals[j], shader::light_stream(pixel, j, seed), method,
                                                          s.clamp, s.vsl_samples, s.vsl_crease);
           if (!(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f)) continue;
           if (light_visible(rays, receivers[i].x, normals[i], L, magnitude)) row[j] = c;

@@ -94,9 +94,11 @@ TEST(ViewCli, AccumulatedFramesAreTheProgressiveRender) {
 TEST(ViewCli, BudgetChoosesAndStopsRefining) {
   ASSERT_TRUE(have_xvfb());
   test::TempDir dir;
-  // Frames outlast the budget whatever the choice (a path-traced frame here
-  // takes milliseconds, a VSL pass a fraction of a second).
-  auto v = run_view("cornell-glossy --res 64x48 --budget 1 --frames 300 --quiet --stats " + (dir / "view.json"));
+  // Frames outlast the budget whatever the choice: a path-traced frame here
+  // takes about 1.7 ms, so half a second holds some 190 of the 300 (at 1 s
+  // the model chose 490 passes and the frames ran out first); a VSL pass
+  // takes a fraction of a second.
+  auto v = run_view("cornell-glossy --res 64x48 --budget 0.5 --frames 300 --quiet --stats " + (dir / "view.json"));
   ASSERT_EQ(v.status, 0) << v.output;
   std::ifstream in(dir / "view.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -109,7 +111,7 @@ TEST(ViewCli, BudgetChoosesAndStopsRefining) {
   const auto& conv = j["convergence"];
   ASSERT_EQ(int(conv.size()), batches);
   if (batches > 1) {
-    EXPECT_LE(conv[batches - 2]["seconds"].get<double>(), 1.0);
+    EXPECT_LE(conv[batches - 2]["seconds"].get<double>(), 0.5);
   }
 }
 
