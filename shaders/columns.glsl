@@ -9,10 +9,15 @@
 #include "many_light.glsl"
 #include "shadow_lookup.glsl"
 
-layout(std430, binding = SHADE_BIND_LIGHTS) readonly buffer Lights { VslLight lights[]; };
-layout(std430, binding = SHADE_BIND_SHADOW_INFO) readonly buffer Shadows { GpuLight shadows[]; };
+// The batch's lights as uniform buffers, each a window of COLUMN_WINDOW
+// records at the batch's dynamic offset (render/columns.cpp): lavapipe reads
+// a storage buffer lane by lane, a uniform buffer with one gather per value,
+// which took the default 512x512 render's columns from 6.6 to 5.8 s.
+layout(constant_id = 3) const uint COLUMN_WINDOW = 128;
+layout(std140, binding = SHADE_BIND_LIGHTS) uniform Lights { VslLight lights[COLUMN_WINDOW]; };
+layout(std140, binding = SHADE_BIND_SHADOW_INFO) uniform Shadows { GpuLight shadows[COLUMN_WINDOW]; };
 layout(binding = SHADE_BIND_SHADOW) uniform sampler2DArrayShadow shadow_maps;
-layout(std430, binding = SHADE_BIND_LIGHT_EVALS) readonly buffer Evals { PackedLightEval evals[]; };
+layout(std140, binding = SHADE_BIND_LIGHT_EVALS) uniform Evals { PackedLightEval evals[COLUMN_WINDOW]; };
 
 layout(push_constant) uniform Push { ShadePush pc; };
 

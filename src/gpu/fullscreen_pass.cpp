@@ -62,10 +62,12 @@ FullscreenPass::FullscreenPass(Context& ctx, const uint32_t* frag_spv, std::size
   set_ = allocate_set(ctx, pool_, compiled_->set_layout);
 }
 
-void FullscreenPass::record(VkCommandBuffer cb, const void* push, VkRect2D area) const {
+void FullscreenPass::record(VkCommandBuffer cb, const void* push, VkRect2D area,
+                            const std::vector<uint32_t>& dynamic_offsets) const {
   begin_pass(cb, compiled_->pass, framebuffer_, width_, height_, {}, area);
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, compiled_->pipeline);
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, compiled_->layout, 0, 1, &set_, 0, nullptr);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, compiled_->layout, 0, 1, &set_,
+                          uint32_t(dynamic_offsets.size()), dynamic_offsets.data());
   if (push_bytes_) vkCmdPushConstants(cb, compiled_->layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_bytes_, push);
   vkCmdDraw(cb, 3, 1, 0, 0);
   vkCmdEndRenderPass(cb);

@@ -25,7 +25,9 @@ class FullscreenPass {
   DescriptorWriter writer() const { return DescriptorWriter(set_); }
   // Draws, then makes the additions visible to compute, transfer and later passes.
   // area: the pixels to shade (an empty extent: all).
-  void record(VkCommandBuffer cb, const void* push, VkRect2D area = {}) const;
+  // dynamic_offsets: the set's dynamic buffer offsets, in binding order.
+  void record(VkCommandBuffer cb, const void* push, VkRect2D area = {},
+              const std::vector<uint32_t>& dynamic_offsets = {}) const;
 
   // Whether the device can blend into RGBA32F attachments.
   static bool supported(Context& ctx);

@@ -41,8 +41,14 @@ Kernel::Kernel(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::
 }
 
 void Kernel::dispatch(VkCommandBuffer cb, const void* push, uint32_t gx, uint32_t gy, uint32_t gz) const {
+  dispatch(cb, push, {}, gx, gy, gz);
+}
+
+void Kernel::dispatch(VkCommandBuffer cb, const void* push, const std::vector<uint32_t>& dynamic_offsets,
+                      uint32_t gx, uint32_t gy, uint32_t gz) const {
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->pipeline);
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->layout, 0, 1, &set_, 0, nullptr);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->layout, 0, 1, &set_,
+                          uint32_t(dynamic_offsets.size()), dynamic_offsets.data());
   if (push_bytes_) vkCmdPushConstants(cb, compiled_->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes_, push);
   vkCmdDispatch(cb, gx, gy, gz);
 }

@@ -24,6 +24,9 @@ class Kernel {
   // Descriptor writes for the kernel's set; flush() them before dispatching.
   DescriptorWriter writer() const { return DescriptorWriter(set_); }
   void dispatch(VkCommandBuffer cb, const void* push, uint32_t gx, uint32_t gy = 1, uint32_t gz = 1) const;
+  // The same with the set's dynamic offsets, in binding order.
+  void dispatch(VkCommandBuffer cb, const void* push, const std::vector<uint32_t>& dynamic_offsets, uint32_t gx,
+                uint32_t gy = 1, uint32_t gz = 1) const;
 
  private:
   struct Compiled {  // shared through Context::cached by shader, constants and bindings

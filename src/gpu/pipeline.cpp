@@ -184,8 +184,9 @@ VkDescriptorSet allocate_set(Context& ctx, VkDescriptorPool pool, VkDescriptorSe
   return s;
 }
 
-DescriptorWriter& DescriptorWriter::buffer(uint32_t binding, VkDescriptorType type, VkBuffer buf) {
-  buffers_.push_back({buf, 0, VK_WHOLE_SIZE});
+DescriptorWriter& DescriptorWriter::buffer(uint32_t binding, VkDescriptorType type, VkBuffer buf,
+                                           VkDeviceSize range) {
+  buffers_.push_back({buf, 0, range});
   pending_.push_back({binding, type, buffers_.size() - 1, false});
   return *this;
 }

@@ -70,7 +70,10 @@ Sampler make_compare_sampler(Context& ctx, VkCompareOp op);
 class DescriptorWriter {
  public:
   explicit DescriptorWriter(VkDescriptorSet set) : set_(set) {}
-  DescriptorWriter& buffer(uint32_t binding, VkDescriptorType type, VkBuffer buf);
+  // range: bytes from the start (VK_WHOLE_SIZE: all); a dynamic uniform
+  // buffer's window, its offset given at each bind.
+  DescriptorWriter& buffer(uint32_t binding, VkDescriptorType type, VkBuffer buf,
+                           VkDeviceSize range = VK_WHOLE_SIZE);
   DescriptorWriter& storage_image(uint32_t binding, VkImageView view);
   DescriptorWriter& sampled_image(uint32_t binding, VkImageView view, VkSampler sampler,
                                   VkImageLayout layout);

@@ -2,6 +2,7 @@
 #include "shared/config.h"
 
 #include <algorithm>
+#include <numeric>
 #include <optional>
 
 #include "core/error.h"
@@ -15,6 +16,43 @@
 #include "shaders/shade_many.frag.h"
 
 namespace vsl {
+
+namespace {
+
+// The uniform-buffer window the shading pass reads a batch's lights through
+// (shaders/columns.glsl): as many records as the largest (VslLight) fits in
+// maxUniformBufferRange, at most 512, and the step in lights at which all
+// three records' offsets meet minUniformBufferOffsetAlignment.
+struct LightWindow {
+  uint32_t lights = 0;  // records per window
+  uint32_t step = 1;    // a window starts on a multiple of this many lights
+};
+
+static_assert(SHADE_BIND_LIGHTS < SHADE_BIND_SHADOW_INFO && SHADE_BIND_SHADOW_INFO < SHADE_BIND_LIGHT_EVALS,
+              "the dynamic offsets below are in this order");
+static_assert(sizeof(shader::VslLight) % 32 == 0 && sizeof(GpuLight) % 32 == 0 &&
+              sizeof(shader::PackedLightEval) % 32 == 0 && sizeof(shader::VslLight) >= sizeof(shader::PackedLightEval));
+
+LightWindow light_window(const VkPhysicalDeviceLimits& limits) {
+  LightWindow w;
+  w.lights = std::min<uint32_t>(512, limits.maxUniformBufferRange / uint32_t(sizeof(shader::VslLight)));
+  // Each record's size is a multiple of 32 bytes (128, 64, 96).
+  const uint32_t align = uint32_t(std::max<VkDeviceSize>(1, limits.minUniformBufferOffsetAlignment));
+  w.step = align / std::gcd(align, 32u);
+  if (w.lights < w.step + 1) fail("device: maxUniformBufferRange ", limits.maxUniformBufferRange,
+                                  " holds too few lights for the columns pass");
+  return w;
+}
+
+template <class T>
+Buffer uniform_records(Context& ctx, const std::vector<T>& v, const LightWindow& w, VkBufferUsageFlags extra = 0) {
+  // A window may start at any step up to the last light: room for it past the end.
+  Buffer b(ctx, (v.size() + w.lights) * sizeof(T), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | extra, true);
+  b.write(v.data(), v.size() * sizeof(T));
+  return b;
+}
+
+}  // namespace
 
 GpuLight shadow_entry(const shader::VslLight& L, const Scene& scene, float weight, std::uint32_t index) {
   GpuLight g{};
@@ -47,6 +85,8 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   const uint32_t res = uint32_t(s.light_shadow_resolution);
   const std::size_t budget = s.shadow_memory;
   Specialization spec = many_light_specialization(scene, s);
+  const LightWindow window = light_window(ctx.properties().limits);
+  spec.add(/* COLUMN_WINDOW = */ window.lights);
   // Columns: the representatives, weighted.
   ColumnSet cols;
   for (const Representative& r : reps) {
@@ -55,26 +95,23 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   }
   st.columns = cols.lights.size();
   std::vector<GpuShadowView> views;
-  std::vector<LightBatch> batches = make_batches(cols.shadows, max_shadow_layers(ctx, int(res), budget), views);
+  // A batch's lights fit one window wherever it starts (up to step - 1 lights before its first).
+  std::vector<LightBatch> batches =
+      make_batches(cols.shadows, max_shadow_layers(ctx, int(res), budget), views, window.lights - (window.step - 1));
   uint32_t layers_needed = 6;
   for (const LightBatch& b : batches) layers_needed = std::max(layers_needed, b.layer_count);
   st.lights = cols.lights.size();
   st.shadow_maps = views.size();
   st.batches = int(batches.size());
 
-  Buffer col_lights(ctx, std::max<std::size_t>(cols.lights.size(), 1) * sizeof(shader::VslLight),
-                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-  col_lights.write(cols.lights.data(), cols.lights.size() * sizeof(shader::VslLight));
+  Buffer col_lights = uniform_records(ctx, cols.lights, window);
   // Per-light work done once, not per pixel (shared/light.h, PackedLightEval).
   std::vector<shader::PackedLightEval> evals;
   evals.reserve(cols.lights.size());
   for (const shader::VslLight& L : cols.lights) evals.push_back(shader::pack_light_eval(shader::light_eval(L)));
-  Buffer col_evals(ctx, std::max<std::size_t>(evals.size(), 1) * sizeof(shader::PackedLightEval),
-                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-  col_evals.write(evals.data(), evals.size() * sizeof(shader::PackedLightEval));
-  Buffer col_shadows(ctx, std::max<std::size_t>(cols.shadows.size(), 1) * sizeof(GpuLight),
-                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-  col_shadows.write(cols.shadows.data(), cols.shadows.size() * sizeof(GpuLight));
+  Buffer col_evals = uniform_records(ctx, evals, window);
+  // The shadow pass reads the same entries as a storage buffer.
+  Buffer col_shadows = uniform_records(ctx, cols.shadows, window, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   Buffer view_buf(ctx, std::max<std::size_t>(views.size(), 1) * sizeof(GpuShadowView), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                   true);
   view_buf.write(views.data(), views.size() * sizeof(GpuShadowView));
@@ -85,10 +122,10 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   const bool raster = s.columns_pass == ColumnsPass::Raster && FullscreenPass::supported(ctx);
   std::vector<Kernel::Binding> sb = gbuffer_bindings();
   if (!raster) sb.push_back({SHADE_BIND_ACCUM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
-  sb.push_back({SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
-  sb.push_back({SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+  sb.push_back({SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
+  sb.push_back({SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
   sb.push_back({SHADE_BIND_SHADOW, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER});
-  sb.push_back({SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+  sb.push_back({SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
   std::optional<Kernel> kernel;
   std::optional<FullscreenPass> fullscreen;
   if (raster)
@@ -100,11 +137,12 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
     DescriptorWriter w = raster ? fullscreen->writer() : kernel->writer();
     write_gbuffer(w, gbuffer, gpu_scene.materials());
     if (!raster) w.storage_image(SHADE_BIND_ACCUM, accum.view());
-    w.buffer(SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, col_lights.handle())
-        .buffer(SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, col_shadows.handle())
+    const auto dyn = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    w.buffer(SHADE_BIND_LIGHTS, dyn, col_lights.handle(), window.lights * sizeof(shader::VslLight))
+        .buffer(SHADE_BIND_SHADOW_INFO, dyn, col_shadows.handle(), window.lights * sizeof(GpuLight))
         .sampled_image(SHADE_BIND_SHADOW, shadow.maps().view(), shadow.compare_sampler(),
                        VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)
-        .buffer(SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, col_evals.handle())
+        .buffer(SHADE_BIND_LIGHT_EVALS, dyn, col_evals.handle(), window.lights * sizeof(shader::PackedLightEval))
         .flush(ctx);
   }
 
@@ -113,10 +151,18 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   desc.shade_stage = "columns";
   desc.shadow_resolution = res;
   desc.add_emission = !s.indirect_only;  // emitters seen directly are not indirect light
-  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push, const VkRect2D& area) {
+  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& batch_push, const VkRect2D& area) {
     const uint32_t w = area.extent.width, h = area.extent.height;
-    if (raster) fullscreen->record(cb, &push, area);
-    else kernel->dispatch(cb, &push, (w + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP, (h + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);
+    // The window starts at the batch's first light rounded down to a step;
+    // the shader indexes it from there. Offsets in binding order (7, 10, 14).
+    shader::ShadePush push = batch_push;
+    const uint32_t base = push.first_light / window.step * window.step;
+    push.first_light -= base;
+    const std::vector<uint32_t> offsets = {uint32_t(base * sizeof(shader::VslLight)), uint32_t(base * sizeof(GpuLight)),
+                                           uint32_t(base * sizeof(shader::PackedLightEval))};
+    if (raster) fullscreen->record(cb, &push, area, offsets);
+    else kernel->dispatch(cb, &push, offsets, (w + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP,
+                          (h + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);
   };
   return accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, st, desc);
 }

@@ -116,7 +116,8 @@ std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, 
 }
 
 std::vector<LightBatch> make_batches(std::vector<GpuLight>& lights, std::uint32_t max_layers,
-                                     std::vector<GpuShadowView>& views) {
+                                     std::vector<GpuShadowView>& views, std::uint32_t max_lights) {
+  if (max_lights < 1) fail("a light batch must hold at least one light");
   if (max_layers < 6) fail("shadow-map array holds only ", max_layers, " layers; a cube needs 6");
   std::vector<LightBatch> batches;
   views.clear();
@@ -125,7 +126,7 @@ std::vector<LightBatch> make_batches(std::vector<GpuLight>& lights, std::uint32_
   for (std::uint32_t i = 0; i < lights.size(); ++i) {
     const std::uint32_t nv = std::uint32_t(views_of(lights[i]));
     const std::uint32_t nl = std::uint32_t(layers_of(lights[i]));
-    if (layer + nl > max_layers) {
+    if (layer + nl > max_layers || cur.light_count >= max_lights) {
       batches.push_back(cur);
       cur = LightBatch{i, 0, std::uint32_t(views.size()), 0};
       layer = 0;

@@ -44,9 +44,10 @@ struct LightBatch {
   std::uint32_t layer_count = 0;  // array layers the batch uses
 };
 
-// Groups lights into batches of at most `max_layers` views, assigns each
-// light its batch-local first layer (GpuLight::shadow.x) and lists the views.
+// Groups lights into batches of at most `max_layers` views and `max_lights`
+// lights, assigns each light its batch-local first layer (GpuLight::shadow.x)
+// and lists the views.
 std::vector<LightBatch> make_batches(std::vector<GpuLight>& lights, std::uint32_t max_layers,
-                                     std::vector<GpuShadowView>& views);
+                                     std::vector<GpuShadowView>& views, std::uint32_t max_lights = UINT32_MAX);
 
 }  // namespace vsl

@@ -76,57 +76,75 @@ double mse(const Image& a, const Image& b) {
   return s / (3.0 * a.width * a.height);
 }
 
-}  // namespace
-
 // Column shading on the GPU equals the same shared code on the CPU, pixel by
 // pixel, with the same sample sequence (no occluders: visibility is 1).
-TEST(ManyLight, GpuColumnsMatchCpuEvaluation) {
+// Returns the render's batch count.
+int expect_gpu_columns_match_cpu(Context& ctx, const std::vector<shader::VslLight>& lights, Method method,
+                                 ColumnsPass pass) {
   const Scene scene = plane_scene();
+  RenderSettings s = small(48, 40);
+  s.method = method;
+  s.cols = 0;
+  s.clamp = 0.05f;
+  s.columns_pass = pass;
+  const RenderResult r = render_lights(ctx, scene, s, lights);
+  const Camera& cam = scene.cameras[0];
+  int compared = 0, close = 0;
+  for (int py = 0; py < s.height; ++py)
+    for (int px = 0; px < s.width; ++px) {
+      glm::vec3 o, d;
+      camera_ray(cam, s.width, s.height, px + 0.5f, py + 0.5f, o, d);
+      if (d.z >= 0.0f) continue;
+      const glm::vec3 x = o - d * (o.z / d.z);
+      if (std::abs(x.x) > 0.95f || std::abs(x.y) > 0.95f) continue;
+      const shader::Receiver rec = make_receiver(scene, 0, x, glm::vec3(0, 0, 1), glm::vec4(1, 0, 0, 1), -d);
+      glm::dvec3 cpu(0.0);
+      const uint32_t pixel = uint32_t(py * s.width + px);
+      for (uint32_t j = 0; j < lights.size(); ++j) {
+        const shader::VslLight& L = lights[j];
+        glm::vec3 c;
+        if (method == Method::Vsl) {
+          glm::vec3 axis;
+          const float sin2 = shader::vsl_cone(rec, L, axis);
+          c = shader::vsl_contribution(rec, shader::light_eval(L), shader::vsl_sample_count(rec, L, sin2, s.vsl_samples),
+                                       shader::light_stream(pixel, j, uint32_t(s.seed)), s.vsl_crease);
+        } else {
+          c = shader::vpl_contribution(rec, L, method == Method::VplClamped,
+                                       method == Method::VplClamped ? s.clamp : 0.0f);
+        }
+        cpu += glm::dvec3(c);
+      }
+      const float* g = r.image.at(px, py);
+      const double scale = std::max({cpu.x, cpu.y, cpu.z, 1e-12});
+      const double err = std::max({std::abs(g[0] - cpu.x), std::abs(g[1] - cpu.y), std::abs(g[2] - cpu.z)}) / scale;
+      ++compared;
+      if (err < 2e-3) ++close;
+    }
+  EXPECT_GT(compared, 900);
+  // A sample exactly on a cone's edge may be kept by one side and not the
+  // other (their transcendentals differ in the last bit): a few pixels.
+  EXPECT_GE(close, compared - compared / 200) << method_name(method) << ", " << lights.size() << " lights";
+  return r.stats.batches;
+}
+
+}  // namespace
+
+TEST(ManyLight, GpuColumnsMatchCpuEvaluation) {
   const auto lights = hovering_lights(64, 9);
   auto ctx = test::make_test_context();
-  for (Method method : {Method::Vsl, Method::Vpl, Method::VplClamped}) {
-    RenderSettings s = small(48, 40);
-    s.method = method;
-    s.cols = 0;
-    s.clamp = 0.05f;
-    const RenderResult r = render_lights(*ctx, scene, s, lights);
-    const Camera& cam = scene.cameras[0];
-    int compared = 0, close = 0;
-    for (int py = 0; py < s.height; ++py)
-      for (int px = 0; px < s.width; ++px) {
-        glm::vec3 o, d;
-        camera_ray(cam, s.width, s.height, px + 0.5f, py + 0.5f, o, d);
-        if (d.z >= 0.0f) continue;
-        const glm::vec3 x = o - d * (o.z / d.z);
-        if (std::abs(x.x) > 0.95f || std::abs(x.y) > 0.95f) continue;
-        const shader::Receiver rec = make_receiver(scene, 0, x, glm::vec3(0, 0, 1), glm::vec4(1, 0, 0, 1), -d);
-        glm::dvec3 cpu(0.0);
-        const uint32_t pixel = uint32_t(py * s.width + px);
-        for (uint32_t j = 0; j < lights.size(); ++j) {
-          const shader::VslLight& L = lights[j];
-          glm::vec3 c;
-          if (method == Method::Vsl) {
-            glm::vec3 axis;
-            const float sin2 = shader::vsl_cone(rec, L, axis);
-            c = shader::vsl_contribution(rec, shader::light_eval(L), shader::vsl_sample_count(rec, L, sin2, s.vsl_samples),
-                                         shader::light_stream(pixel, j, uint32_t(s.seed)), s.vsl_crease);
-          } else {
-            c = shader::vpl_contribution(rec, L, method == Method::VplClamped,
-                                         method == Method::VplClamped ? s.clamp : 0.0f);
-          }
-          cpu += glm::dvec3(c);
-        }
-        const float* g = r.image.at(px, py);
-        const double scale = std::max({cpu.x, cpu.y, cpu.z, 1e-12});
-        const double err = std::max({std::abs(g[0] - cpu.x), std::abs(g[1] - cpu.y), std::abs(g[2] - cpu.z)}) / scale;
-        ++compared;
-        if (err < 2e-3) ++close;
-      }
-    EXPECT_GT(compared, 900);
-    // A sample exactly on a cone's edge may be kept by one side and not the
-    // other (their transcendentals differ in the last bit): a few pixels.
-    EXPECT_GE(close, compared - compared / 200) << method_name(method);
-  }
+  for (Method method : {Method::Vsl, Method::Vpl, Method::VplClamped})
+    expect_gpu_columns_match_cpu(*ctx, lights, method, RenderSettings{}.columns_pass);
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// More lights than one uniform-buffer window holds (512 on lavapipe): the
+// batches split at the window, and each batch's window starts at its own
+// first light, in both forms of the pass.
+TEST(ManyLight, GpuColumnsPastOneLightWindow) {
+  const auto lights = hovering_lights(1100, 21);
+  auto ctx = test::make_test_context();
+  for (ColumnsPass pass : {ColumnsPass::Compute, ColumnsPass::Raster})
+    EXPECT_GE(expect_gpu_columns_match_cpu(*ctx, lights, Method::Vsl, pass), 3);
   EXPECT_EQ(ctx->validation_messages(), 0);
 }
 
