@@ -29,7 +29,7 @@ inline constexpr double kPassExponent = -0.231;
 
 // A VSL pass's cost.
 inline constexpr double kGpuFixed = 0;              // GPU samples per pass
-inline constexpr double kGpuPerPixelColumn = 25.0;  // per (pixel, column): vsl bench's scaling/ cases, 17-29
+inline constexpr double kGpuPerPixelColumn = 17.5;  // per (pixel, column): default 512x512 renders' columns (kitchen 17.3, cornell-glossy 17.6)
 inline constexpr double kGpuPerColumnView = 2.974e+04;  // per shadow-mapped column, times triangles^kTriangleExponent
 inline constexpr double kTriangleExponent = 0.3;    // vsl bench's scale/ cases: culled, simplified
 inline constexpr double kCpuFixed = 1.326e+07;          // CPU samples per pass, per thread

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/random.h"
 #include "host/quadrature.h"
 #include "shared/vsl.h"
 #include "vsl_cases.h"
@@ -86,6 +87,104 @@ TEST(VslIntegral, EstimatorMatchesQuadrature) {
     if (q.x > 0.0) ++nonzero;
   }
   EXPECT_GT(nonzero, 60);  // the grid is not vacuous
+}
+
+// The emitters' own kinds (bounce-0 lights): an area emitter's point, which
+// the estimator evaluates and samples as a white Lambert surface light, and
+// point and spot lights, whose lobes it does not sample, against the
+// quadrature of light_integrand (emission_lobe's per-kind code). Facing
+// pairs only: the quadrature has no facing early-out.
+TEST(VslIntegral, EmitterKindsMatchQuadrature) {
+  const Material* mats[] = {&kDiffuse, &kPlastic, &kGlossy, &kAniso};
+  const float ratios[] = {0.5f, 1.5f, 4.0f, 30.0f};
+  const int kinds[] = {VL_AREA, VL_POINT, VL_SPOT};
+  int nonzero = 0;
+  for (int kind : kinds)
+    for (const Material* m : mats)
+      for (float q : ratios) {
+        const Receiver r = receiver(*m, unit(-0.3f, -0.1f, 1.0f));
+        const glm::vec3 dir = unit(0.2f, 0.1f, 1.0f);
+        VslLight L{};
+        // Facing the receiver, tilted so the lobe is not symmetric about the cone.
+        const glm::vec3 n = glm::normalize(-dir + glm::vec3(0.3f, 0.0f, 0.0f));
+        L.p_radius = glm::vec4(dir, 1.0f / q);
+        L.n_kind = glm::vec4(n, float(kind));
+        L.phi = glm::vec4(1.0f, 0.7f, 0.4f, 0.0f);
+        L.extra = glm::vec4(1.5f, 1.0f, 0.0f, 0.0f);  // bounce 0
+        if (kind == VL_SPOT) L.base = glm::vec4(0.95f, 0.8f, 0.0f, 0.0f);  // cos inner, cos outer
+        const std::string name = std::to_string(kind) + "_" + m->name + "_q" + std::to_string(q);
+        const glm::dvec3 quad = vsl_quadrature(r, L, 1e-5);
+        const Estimate e = estimate(r, L, 400);
+        for (int ch = 0; ch < 3; ++ch)
+          EXPECT_LE(std::abs(e.mean[ch] - quad[ch]), 3.0 * e.stderr_[ch] + 1e-6 * std::abs(quad[ch]) + 1e-12)
+              << name << " channel " << ch << ": estimate " << e.mean[ch] << " +- " << e.stderr_[ch]
+              << ", quadrature " << quad[ch];
+        if (quad.x > 0.0) ++nonzero;
+      }
+  EXPECT_GT(nonzero, 40);
+}
+
+// A directional light is the VPL's parallel light, whatever the estimator.
+TEST(VslIntegral, DirectionalIsTheVpl) {
+  for (const Material* m : {&kDiffuse, &kGlossy, &kAniso}) {
+    const Receiver r = receiver(*m, unit(-0.3f, -0.1f, 1.0f));
+    VslLight L{};
+    L.n_kind = glm::vec4(-unit(0.4f, 0.2f, 1.0f), float(VL_DIRECTIONAL));
+    L.phi = glm::vec4(2.0f, 1.0f, 0.5f, 0.0f);
+    L.extra = glm::vec4(1.5f, 1.0f, 0.0f, 3.0f);
+    const glm::vec3 v = shader::vsl_contribution(r, L, 4u, 7u);
+    const glm::vec3 p = shader::vpl_contribution(r, L, false, 0.0f);
+    EXPECT_GT(p.x, 0.0f) << m->name;
+    for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(v[ch], p[ch], 1e-6f * p[ch]) << m->name;
+  }
+}
+
+// vsl_direction is the three samplers in one: strategy 0 is cone_sample,
+// 1 the receiver's brdf_sample and 2 the light's, reversed, each kept only
+// inside the cone. Rounding may move a sample across the cone's rim or a
+// horizon in one and not the other: at most 1 in 1,000.
+TEST(VslIntegral, OneSamplerIsTheThreeSamplers) {
+  vsl::Pcg32 rng(5);
+  int kept = 0, disagree = 0, total = 0;
+  for (const Material* m : {&kDiffuse, &kPlastic, &kGlossy, &kAniso})
+    for (double s2 : {0.9, 0.2, 1e-3, 1e-6}) {
+      const Receiver r = receiver(*m, unit(-0.3f, -0.1f, 1.0f));
+      const VslLight L = surface_light(*m, unit(0.3f, 0.1f, 1.0f), 1.0f, 0.5f, unit(-0.2f, 0.3f, -1.0f));
+      const shader::LightEval e = shader::light_eval(L);
+      // The receiver's mirror direction: BRDF samples land in the cone.
+      const glm::vec3 axis = glm::normalize(2.0f * glm::dot(r.w_o, r.frame.n) * r.frame.n - r.w_o);
+      const float sin2 = float(s2);
+      const float ps = shader::specular_probability(r.brdf, glm::dot(r.frame.n, r.w_o));
+      for (int k = 0; k < 3000; ++k) {
+        const glm::vec3 u(rng.uniform(), rng.uniform(), rng.uniform());
+        for (int strategy = 0; strategy < 3; ++strategy) {
+          glm::vec3 w, ref;
+          const bool ok = shader::vsl_direction(r, ps, e, axis, sin2, strategy, u, w);
+          bool ref_ok = true;
+          if (strategy == 0) {
+            ref = shader::cone_sample(axis, sin2, glm::vec2(u));
+          } else if (strategy == 1) {
+            ref_ok = shader::brdf_sample(r.brdf, r.frame, r.w_o, u, ref) && shader::cone_contains(axis, sin2, ref);
+          } else {
+            ref_ok = shader::brdf_sample(e.brdf, e.frame, e.w_in, u, ref);
+            ref = -ref;
+            ref_ok = ref_ok && shader::cone_contains(axis, sin2, ref);
+          }
+          ++total;
+          if (ok != ref_ok) {
+            ++disagree;
+          } else if (ok) {
+            ++kept;
+            EXPECT_LT(glm::length(w - ref), 2e-5f) << m->name << " sin2 " << s2 << " strategy " << strategy;
+          }
+          if (strategy == 0) {
+            EXPECT_TRUE(ok && shader::cone_contains(axis, sin2, w));
+          }
+        }
+      }
+    }
+  EXPECT_LE(disagree, total / 1000) << kept << " kept of " << total;
+  EXPECT_GT(kept, total / 3);
 }
 
 // Constant integrands: the cone integral of cos_x is the irradiance of a
