@@ -29,6 +29,10 @@
 // Only the cone strategy runs then (still unbiased, 3x cheaper).
 #define VSL_CONE_ONLY 0.05
 
+// A BRDF strategy runs only while the cone is at least 1 / this of its
+// lobe's solid angle (shared/vsl.h).
+#define VSL_STRATEGY_WIDTH 4.0
+
 // Below this alpha the GGX lobe is narrower than float32 can evaluate
 // stably (METHOD.md section 9); such surfaces are treated as this sharp.
 #define VSL_MIN_ALPHA 1e-4

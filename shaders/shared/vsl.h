@@ -163,8 +163,9 @@ VSL_INLINE bool vsl_direction(Receiver r, float ps_r, LightEval e, vec3 axis, fl
 //   - a directional light, a VPL (r = 0) and a far cone (sin^2 a <=
 //     VSL_FAR_SIN2): one direction, the centre's (F(w_c) Omega for the cone);
 //   - a cone much narrower than both lobes: `samples` uniform cone samples;
-//   - otherwise `samples` rounds of the three strategies (two for point and
-//     spot lights, whose lobes are not sampled) under the balance heuristic.
+//   - otherwise `samples` rounds of the cone and of each BRDF strategy whose
+//     lobe is at most VSL_STRATEGY_WIDTH times the cone (point and spot
+//     lights' lobes are never sampled), under the balance heuristic.
 VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint stream, bool crease) {
   VslLight L = e.L;
   float radius = L.p_radius.w;
@@ -192,7 +193,12 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint str
     mis = !single && !(omega < float(VSL_CONE_ONLY) * vsl_lobe_min(r, e));
     scale *= mis ? 1.0f / float(max(samples, 1u)) : omega / float(single ? 1u : max(samples, 1u));
   }
-  uint strategies = light_has_brdf(e.kind) ? 3u : 2u;
+  // A BRDF strategy whose lobe is much wider than the cone lands in it
+  // rarely: it is left out of the rounds and of the balance heuristic (the
+  // cone's samples cover the whole cone, so the estimate stays unbiased).
+  bool use_x = omega * float(VSL_STRATEGY_WIDTH) >= lobe_solid_angle(r.brdf);
+  bool use_p = light_has_brdf(e.kind) && omega * float(VSL_STRATEGY_WIDTH) >= lobe_solid_angle(e.brdf);
+  uint strategies = 1u + (use_x ? 1u : 0u) + (use_p ? 1u : 0u);
   uint n = single ? 1u : (mis ? strategies * samples : samples);
   float pdf_cone = 1.0f / omega;
   // Only the balance heuristic needs the receiver's lobe choice and the
@@ -225,15 +231,14 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint str
       }
       f *= lobe;
     }
-    float weight = mis ? 1.0f / (pdf_cone + pdf_x + pdf_p) : 1.0f;
+    float weight = mis ? 1.0f / (pdf_cone + (use_x ? pdf_x : 0.0f) + (use_p ? pdf_p : 0.0f)) : 1.0f;
     if (ok) sum += f * weight;
-    if (mis) {
-      s += 1;
-      if (uint(s) == strategies) {
-        s = 0;
-        k += 1u;
-      }
-    } else {
+    // The next strategy in use, and the next round after the last.
+    s += 1;
+    if (s == 1 && !use_x) s = 2;
+    if (s == 2 && !use_p) s = 3;
+    if (!mis || s == 3) {
+      s = 0;
       k += 1u;
     }
   }
