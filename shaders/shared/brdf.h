@@ -93,6 +93,18 @@ VSL_INLINE float smith_v(float tv, float bv, float nv, float tl, float bl, float
   return 0.5f / max(lv + ll, 1e-30f);
 }
 
+// The glTF mix of the lobes: Lambert and the specular term D V under the
+// dielectric's Fresnel, the metal's Fresnel-tinted specular, by metallic.
+VSL_INLINE vec3 brdf_mix(BrdfParams p, float specular, float vh) {
+  float schlick = schlick_weight(vh);
+  vec3 diffuse = p.base_color * float(VSL_INV_PI);
+  vec3 f_metal = p.base_color + (vec3(1.0f) - p.base_color) * schlick;
+  vec3 f_diel = p.dielectric_f0 + (vec3(p.dielectric_f90) - p.dielectric_f0) * schlick;
+  vec3 dielectric = mix(diffuse, vec3(specular), f_diel);
+  vec3 metal = f_metal * specular;
+  return mix(dielectric, metal, p.metallic);
+}
+
 // f(w_o, w_i), both unit and pointing away from the surface. Zero below the
 // horizon of either direction.
 VSL_INLINE vec3 brdf_eval(BrdfParams p, Frame f, vec3 w_o, vec3 w_i) {
@@ -107,14 +119,7 @@ VSL_INLINE vec3 brdf_eval(BrdfParams p, Frame f, vec3 w_o, vec3 w_i) {
   float d = ggx_d(dot(f.t, h), dot(f.b, h), dot(f.n, h), p.alpha_t, p.alpha_b);
   float v = smith_v(dot(f.t, w_o), dot(f.b, w_o), nv, dot(f.t, w_i), dot(f.b, w_i), nl,
                     p.alpha_t, p.alpha_b);
-  float specular = d * v;
-  float schlick = schlick_weight(vh);
-  vec3 diffuse = p.base_color * float(VSL_INV_PI);
-  vec3 f_metal = p.base_color + (vec3(1.0f) - p.base_color) * schlick;
-  vec3 f_diel = p.dielectric_f0 + (vec3(p.dielectric_f90) - p.dielectric_f0) * schlick;
-  vec3 dielectric = mix(diffuse, vec3(specular), f_diel);
-  vec3 metal = f_metal * specular;
-  return mix(dielectric, metal, p.metallic);
+  return brdf_mix(p, d * v, vh);
 }
 
 // The diffuse part of brdf_eval alone: (1 - metallic)(1 - F) base / pi, the
@@ -205,14 +210,7 @@ VSL_INLINE vec3 brdf_eval_pdf(BrdfParams p, Frame f, vec3 w_o, vec3 w_i, float p
   float v = 0.5f / max(nl * len_v + nv * len_l, 1e-30f);
   float g1 = 2.0f * nv / (nv + len_v);
   pdf = (1.0f - ps) * nl * float(VSL_INV_PI) + ps * g1 * d / (4.0f * nv);
-  float specular = d * v;
-  float schlick = schlick_weight(vh);
-  vec3 diffuse = p.base_color * float(VSL_INV_PI);
-  vec3 f_metal = p.base_color + (vec3(1.0f) - p.base_color) * schlick;
-  vec3 f_diel = p.dielectric_f0 + (vec3(p.dielectric_f90) - p.dielectric_f0) * schlick;
-  vec3 dielectric = mix(diffuse, vec3(specular), f_diel);
-  vec3 metal = f_metal * specular;
-  return mix(dielectric, metal, p.metallic);
+  return brdf_mix(p, d * v, vh);
 }
 
 // Samples w_i with density brdf_pdf; u in [0,1)^3 (x picks the lobe). Returns
