@@ -24,7 +24,7 @@ from collections import defaultdict
 
 import numpy as np
 
-GC = 25.0          # GPU samples per (pixel, column): keep in step with budget_model.h
+GC = 17.5          # GPU samples per (pixel, column): keep in step with budget_model.h
 TRI_EXP = 0.3
 CONFIGS = [(1000, 300, 100), (2500, 300, 300), (10000, 300, 300)]  # lights, rows, cols
 

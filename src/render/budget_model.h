@@ -19,21 +19,21 @@ struct VslPass {
   double relmse_scale;
 };
 inline constexpr VslPass kVslPasses[] = {
-    {1000, 300, 100, 0.007473},
-    {2500, 300, 300, 0.00469},
-    {10000, 300, 300, 0.0041},
+    {1000, 300, 100, 0.006953},
+    {2500, 300, 300, 0.004509},
+    {10000, 300, 300, 0.004052},
 };
-inline constexpr double kPtVarianceExponent = 0.659;
+inline constexpr double kPtVarianceExponent = 0.702;
 // relMSE of the running mean ~ passes^kPassExponent.
-inline constexpr double kPassExponent = -0.231;
+inline constexpr double kPassExponent = -0.220;
 
 // A VSL pass's cost.
-inline constexpr double kGpuFixed = 0;              // GPU samples per pass
+inline constexpr double kGpuFixed = 3.618e+07;              // GPU samples per pass
 inline constexpr double kGpuPerPixelColumn = 17.5;  // per (pixel, column): default 512x512 renders' columns (kitchen 17.3, cornell-glossy 17.6)
-inline constexpr double kGpuPerColumnView = 2.974e+04;  // per shadow-mapped column, times triangles^kTriangleExponent
+inline constexpr double kGpuPerColumnView = 3.459e+04;  // per shadow-mapped column, times triangles^kTriangleExponent
 inline constexpr double kTriangleExponent = 0.3;    // vsl bench's scale/ cases: culled, simplified
-inline constexpr double kCpuFixed = 1.326e+07;          // CPU samples per pass, per thread
-inline constexpr double kCpuPerLight = 0.0297;             // tracing and sizing one light
-inline constexpr double kCpuPerRowLight = 8.903;           // one (row, light) of the reduced matrix
+inline constexpr double kCpuFixed = 0;          // CPU samples per pass, per thread
+inline constexpr double kCpuPerLight = 0.02696;             // tracing and sizing one light
+inline constexpr double kCpuPerRowLight = 8.045;           // one (row, light) of the reduced matrix
 
 }  // namespace vsl::budget_model
