@@ -99,31 +99,53 @@ VSL_INLINE bool vsl_facing(Receiver r, VslLight L) {
   return dot(r.frame.n, to_light) > margin && dot(vec3(L.n_kind), to_light) < -margin;
 }
 
+// What a BRDF strategy samples from, built once per (pixel, light) for each
+// side: the shading frame, the view, the lobe choice and the GGX
+// visible-normal sampler's stretched view and disk frame (sample_ggx_vndf).
+struct LobeSampler {
+  Frame f;
+  vec3 w_o;
+  float alpha_t, alpha_b, ps, nv;
+  vec3 vh, t1, t2;
+};
+
+VSL_INLINE LobeSampler lobe_sampler(BrdfParams p, Frame f, vec3 w_o, float ps) {
+  LobeSampler l;
+  l.f = f;
+  l.w_o = w_o;
+  l.alpha_t = p.alpha_t;
+  l.alpha_b = p.alpha_b;
+  l.ps = ps;
+  l.nv = dot(f.n, w_o);
+  l.vh = normalize(vec3(p.alpha_t * dot(f.t, w_o), p.alpha_b * dot(f.b, w_o), l.nv));
+  float lensq = l.vh.x * l.vh.x + l.vh.y * l.vh.y;
+  l.t1 = lensq > 1e-14f ? vec3(-l.vh.y, l.vh.x, 0.0f) * inversesqrt(lensq) : vec3(1.0f, 0.0f, 0.0f);
+  l.t2 = cross(l.vh, l.t1);
+  return l;
+}
+
 // One direction of strategy s for u in [0,1)^3: 0, uniform in the cone
-// (u.xy); 1, the receiver's BRDF; 2, the light's lobe, reversed (the BRDF
-// strategies: u.x picks the lobe, GGX visible normals or cosine from u.yz).
-// The three share one frame, one sin/cos and one normalisation: a CPU
-// driver runs every branch of a shader, so the shader must hold one sampler,
-// not three. False when a BRDF sample falls below its horizon or outside
-// the cone (it then carries no weight). Strategy 0 equals cone_sample.
-VSL_INLINE bool vsl_direction(Receiver r, float ps_r, LightEval e, vec3 axis, float sin2, int s,
-                              vec3 u, OUT(vec3) w) {
+// (u.xy); 1, the receiver's BRDF (lx); 2, the light's lobe (lp), reversed
+// (the BRDF strategies: u.x picks the lobe, GGX visible normals or cosine
+// from u.yz). The three share one frame, one sin/cos and one normalisation:
+// a CPU driver runs every branch of a shader, so the shader must hold one
+// sampler, not three. False when a BRDF sample falls below its horizon or
+// outside the cone (it then carries no weight). Strategy 0 equals
+// cone_sample, 1 and 2 brdf_sample.
+VSL_INLINE bool vsl_direction(LobeSampler lx, LobeSampler lp, vec3 axis, float sin2, int s, vec3 u,
+                              OUT(vec3) w) {
   bool light_side = s == 2;
-  BrdfParams p = light_side ? e.brdf : r.brdf;
-  Frame f = light_side ? e.frame : r.frame;
-  vec3 w_o = light_side ? e.w_in : r.w_o;
-  float ps = light_side ? e.spec_prob : ps_r;
+  LobeSampler l = light_side ? lp : lx;
   bool cone = s == 0;
-  bool vndf = !cone && u.x < ps;
-  vec3 t = f.t;
-  vec3 b = f.b;
-  vec3 n = f.n;
+  bool vndf = !cone && u.x < l.ps;
+  vec3 t = l.f.t;
+  vec3 b = l.f.b;
+  vec3 n = l.f.n;
   if (cone) {
     orthonormal_basis(axis, t, b);
     n = axis;
   }
-  float omc_a = cone_one_minus_cos(sin2);
-  float omc = u.x * omc_a;
+  float omc = u.x * cone_one_minus_cos(sin2);
   // (rho, z): the cone's (sin, cos) of theta, or the disk radius of the
   // cosine and VNDF samplers and the cosine sample's height.
   float rho = cone ? sqrt(max(omc * (2.0f - omc), 0.0f)) : sqrt(u.y);
@@ -132,25 +154,20 @@ VSL_INLINE bool vsl_direction(Receiver r, float ps_r, LightEval e, vec3 axis, fl
   float p1 = rho * cos(phi);
   float p2 = rho * sin(phi);
   vec3 local = vec3(p1, p2, z);
-  float nv = dot(n, w_o);
   if (vndf) {
     // sample_ggx_vndf on the same disk point.
-    vec3 vh = normalize(vec3(p.alpha_t * dot(t, w_o), p.alpha_b * dot(b, w_o), nv));
-    float lensq = vh.x * vh.x + vh.y * vh.y;
-    vec3 t1 = lensq > 1e-14f ? vec3(-vh.y, vh.x, 0.0f) * inversesqrt(lensq) : vec3(1.0f, 0.0f, 0.0f);
-    vec3 t2 = cross(vh, t1);
-    float sh = 0.5f * (1.0f + vh.z);
+    float sh = 0.5f * (1.0f + l.vh.z);
     float q2 = (1.0f - sh) * sqrt(max(0.0f, 1.0f - p1 * p1)) + sh * p2;
-    vec3 nh = t1 * p1 + t2 * q2 + vh * sqrt(max(0.0f, 1.0f - p1 * p1 - q2 * q2));
-    local = normalize(vec3(p.alpha_t * nh.x, p.alpha_b * nh.y, max(1e-7f, nh.z)));
+    vec3 nh = l.t1 * p1 + l.t2 * q2 + l.vh * sqrt(max(0.0f, 1.0f - p1 * p1 - q2 * q2));
+    local = normalize(vec3(l.alpha_t * nh.x, l.alpha_b * nh.y, max(1e-7f, nh.z)));
   }
   w = normalize(t * local.x + b * local.y + n * local.z);
-  if (vndf) w = normalize(2.0f * dot(w_o, w) * w - w_o);
+  if (vndf) w = normalize(2.0f * dot(l.w_o, w) * w - l.w_o);
   if (cone) {
     w = cone_rim_fix(axis, sin2, w);
     return true;
   }
-  bool above = nv > 0.0f && dot(f.n, w) > 0.0f;
+  bool above = l.nv > 0.0f && dot(l.f.n, w) > 0.0f;
   if (light_side) w = -w;
   return above && cone_contains(axis, sin2, w);
 }
@@ -207,6 +224,8 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint str
   vec3 off_c = hash_unit3(stream);
   vec3 off_x = mis ? hash_unit3(stream ^ 0x68bc21ebu) : off_c;
   vec3 off_p = mis ? hash_unit3(stream ^ 0x02e5be93u) : off_c;
+  LobeSampler lx = lobe_sampler(r.brdf, r.frame, r.w_o, ps_r);
+  LobeSampler lp = lobe_sampler(e.brdf, e.frame, e.w_in, e.spec_prob);
   vec3 sum = vec3(0.0f);
   uint k = 0u;
   int s = 0;
@@ -214,7 +233,7 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint str
     vec3 u = r3_point(k, s == 0 ? off_c : (s == 1 ? off_x : off_p));
     if (single) u.x = 0.0f;  // the centre's direction
     vec3 w;
-    bool ok = vsl_direction(r, ps_r, e, axis, sin2, s, u, w);
+    bool ok = vsl_direction(lx, lp, axis, sin2, s, u, w);
     // F(w) = f_x cos_x lobe_p(-w), and the BRDF strategies' densities at w.
     float cx = dot(r.frame.n, w);
     float cp = -dot(e.n, w);

@@ -159,7 +159,9 @@ TEST(VslIntegral, OneSamplerIsTheThreeSamplers) {
         const glm::vec3 u(rng.uniform(), rng.uniform(), rng.uniform());
         for (int strategy = 0; strategy < 3; ++strategy) {
           glm::vec3 w, ref;
-          const bool ok = shader::vsl_direction(r, ps, e, axis, sin2, strategy, u, w);
+          const bool ok = shader::vsl_direction(shader::lobe_sampler(r.brdf, r.frame, r.w_o, ps),
+                                                shader::lobe_sampler(e.brdf, e.frame, e.w_in, e.spec_prob), axis,
+                                                sin2, strategy, u, w);
           bool ref_ok = true;
           if (strategy == 0) {
             ref = shader::cone_sample(axis, sin2, glm::vec2(u));
