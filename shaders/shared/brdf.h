@@ -153,23 +153,36 @@ VSL_INLINE float specular_probability(BrdfParams p, float nv) {
   return total > 0.0f ? ws / total : 1.0f;
 }
 
+// The GGX visible-normal sampler (Heitz 2018) in two halves: the view
+// stretched to the hemisphere configuration with its disk frame, which
+// depends on the view only, and the warp of a disk point (p1, p2) to a
+// local half vector.
+struct VndfFrame {
+  vec3 vh, t1, t2;
+};
+
+VSL_INLINE VndfFrame vndf_frame(vec3 vl, float at, float ab) {
+  VndfFrame v;
+  v.vh = normalize(vec3(at * vl.x, ab * vl.y, vl.z));
+  float lensq = v.vh.x * v.vh.x + v.vh.y * v.vh.y;
+  v.t1 = lensq > 1e-14f ? vec3(-v.vh.y, v.vh.x, 0.0f) * inversesqrt(lensq) : vec3(1.0f, 0.0f, 0.0f);
+  v.t2 = cross(v.vh, v.t1);
+  return v;
+}
+
+VSL_INLINE vec3 vndf_warp(VndfFrame v, float at, float ab, float p1, float p2) {
+  // The disk point warped toward the visible half, lifted, unstretched.
+  float s = 0.5f * (1.0f + v.vh.z);
+  p2 = (1.0f - s) * sqrt(max(0.0f, 1.0f - p1 * p1)) + s * p2;
+  vec3 nh = v.t1 * p1 + v.t2 * p2 + v.vh * sqrt(max(0.0f, 1.0f - p1 * p1 - p2 * p2));
+  return normalize(vec3(at * nh.x, ab * nh.y, max(1e-7f, nh.z)));
+}
+
 // GGX visible normal in the local frame for view vl (vl.z > 0); u in [0,1)^2.
 VSL_INLINE vec3 sample_ggx_vndf(vec3 vl, float at, float ab, vec2 u) {
-  // Stretch to the hemisphere configuration.
-  vec3 vh = normalize(vec3(at * vl.x, ab * vl.y, vl.z));
-  float lensq = vh.x * vh.x + vh.y * vh.y;
-  vec3 t1 = lensq > 1e-14f ? vec3(-vh.y, vh.x, 0.0f) * inversesqrt(lensq) : vec3(1.0f, 0.0f, 0.0f);
-  vec3 t2 = cross(vh, t1);
-  // A point on the projected disk, warped toward the visible half.
   float r = sqrt(u.x);
   float phi = 2.0f * float(VSL_PI) * u.y;
-  float p1 = r * cos(phi);
-  float p2 = r * sin(phi);
-  float s = 0.5f * (1.0f + vh.z);
-  p2 = (1.0f - s) * sqrt(max(0.0f, 1.0f - p1 * p1)) + s * p2;
-  vec3 nh = t1 * p1 + t2 * p2 + vh * sqrt(max(0.0f, 1.0f - p1 * p1 - p2 * p2));
-  // Unstretch.
-  return normalize(vec3(at * nh.x, ab * nh.y, max(1e-7f, nh.z)));
+  return vndf_warp(vndf_frame(vl, at, ab), at, ab, r * cos(phi), r * sin(phi));
 }
 
 // Density over directions of brdf_sample, for unit w_o and w_i.

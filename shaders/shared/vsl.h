@@ -106,7 +106,7 @@ struct LobeSampler {
   Frame f;
   vec3 w_o;
   float alpha_t, alpha_b, ps, nv;
-  vec3 vh, t1, t2;
+  VndfFrame vndf;
 };
 
 VSL_INLINE LobeSampler lobe_sampler(BrdfParams p, Frame f, vec3 w_o, float ps) {
@@ -117,10 +117,7 @@ VSL_INLINE LobeSampler lobe_sampler(BrdfParams p, Frame f, vec3 w_o, float ps) {
   l.alpha_b = p.alpha_b;
   l.ps = ps;
   l.nv = dot(f.n, w_o);
-  l.vh = normalize(vec3(p.alpha_t * dot(f.t, w_o), p.alpha_b * dot(f.b, w_o), l.nv));
-  float lensq = l.vh.x * l.vh.x + l.vh.y * l.vh.y;
-  l.t1 = lensq > 1e-14f ? vec3(-l.vh.y, l.vh.x, 0.0f) * inversesqrt(lensq) : vec3(1.0f, 0.0f, 0.0f);
-  l.t2 = cross(l.vh, l.t1);
+  l.vndf = vndf_frame(vec3(dot(f.t, w_o), dot(f.b, w_o), l.nv), p.alpha_t, p.alpha_b);
   return l;
 }
 
@@ -154,13 +151,7 @@ VSL_INLINE bool vsl_direction(LobeSampler lx, LobeSampler lp, vec3 axis, float s
   float p1 = rho * cos(phi);
   float p2 = rho * sin(phi);
   vec3 local = vec3(p1, p2, z);
-  if (vndf) {
-    // sample_ggx_vndf on the same disk point.
-    float sh = 0.5f * (1.0f + l.vh.z);
-    float q2 = (1.0f - sh) * sqrt(max(0.0f, 1.0f - p1 * p1)) + sh * p2;
-    vec3 nh = l.t1 * p1 + l.t2 * q2 + l.vh * sqrt(max(0.0f, 1.0f - p1 * p1 - q2 * q2));
-    local = normalize(vec3(l.alpha_t * nh.x, l.alpha_b * nh.y, max(1e-7f, nh.z)));
-  }
+  if (vndf) local = vndf_warp(l.vndf, l.alpha_t, l.alpha_b, p1, p2);  // sample_ggx_vndf's
   w = normalize(t * local.x + b * local.y + n * local.z);
   if (vndf) w = normalize(2.0f * dot(l.w_o, w) * w - l.w_o);
   if (cone) {
