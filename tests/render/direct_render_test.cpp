@@ -10,6 +10,7 @@
 #include "render/renderer.h"
 #include "shared/brdf.h"
 #include "support/gpu.h"
+#include "support/plane_pixels.h"
 #include "support/render_as.h"
 #include "support/scene_builder.h"
 
@@ -162,12 +163,7 @@ void check_against_analytic(bool occluder, PunctualLight::Type type = PunctualLi
   ASSERT_EQ(r.image.count_nonfinite(), 0u);
   const Camera& cam = ps.scene.cameras[0];
   int checked = 0, shadowed = 0;
-  for (int py = 0; py < s.height; ++py)
-    for (int px = 0; px < s.width; ++px) {
-      glm::vec3 o, d;
-      camera_ray(cam, s.width, s.height, px + 0.5f, py + 0.5f, o, d);
-      if (d.z >= 0.0f) continue;
-      const glm::vec3 x = o - d * (o.z / d.z);
+  test::for_each_plane_pixel(cam, s.width, s.height, [&](int px, int py, glm::vec3 x, glm::vec3) {
       for (int c = 0; c < 3; ++c) {
         const float e = expected(ps, x, cam.position, c);
         if (e < 0.0f) continue;
@@ -181,7 +177,7 @@ void check_against_analytic(bool occluder, PunctualLight::Type type = PunctualLi
         ++checked;
         if (e == 0.0f) ++shadowed;
       }
-    }
+    });
   EXPECT_GT(checked, textured ? 3 * 300 : 3 * 900);
   if (occluder) {
     EXPECT_GT(shadowed, 3 * 25);

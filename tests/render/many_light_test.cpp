@@ -14,6 +14,7 @@
 #include "shared/contribution.h"
 #include "shared/vsl_cases.h"
 #include "support/gpu.h"
+#include "support/plane_pixels.h"
 #include "support/image_stats.h"
 #include "support/adversarial_scenes.h"
 #include "support/scene_builder.h"
@@ -90,13 +91,7 @@ int expect_gpu_columns_match_cpu(Context& ctx, const std::vector<shader::VslLigh
   const RenderResult r = render_lights(ctx, scene, s, lights);
   const Camera& cam = scene.cameras[0];
   int compared = 0, close = 0;
-  for (int py = 0; py < s.height; ++py)
-    for (int px = 0; px < s.width; ++px) {
-      glm::vec3 o, d;
-      camera_ray(cam, s.width, s.height, px + 0.5f, py + 0.5f, o, d);
-      if (d.z >= 0.0f) continue;
-      const glm::vec3 x = o - d * (o.z / d.z);
-      if (std::abs(x.x) > 0.95f || std::abs(x.y) > 0.95f) continue;
+  test::for_each_plane_pixel(cam, s.width, s.height, [&](int px, int py, glm::vec3 x, glm::vec3 d) {
       const shader::Receiver rec = make_receiver(scene, 0, x, glm::vec3(0, 0, 1), glm::vec4(1, 0, 0, 1), -d);
       glm::dvec3 cpu(0.0);
       const uint32_t pixel = uint32_t(py * s.width + px);
@@ -119,7 +114,7 @@ int expect_gpu_columns_match_cpu(Context& ctx, const std::vector<shader::VslLigh
       const double err = std::max({std::abs(g[0] - cpu.x), std::abs(g[1] - cpu.y), std::abs(g[2] - cpu.z)}) / scale;
       ++compared;
       if (err < 2e-3) ++close;
-    }
+    }, 0.95f);
   EXPECT_GT(compared, 900);
   // A sample exactly on a cone's edge may be kept by one side and not the
   // other (their transcendentals differ in the last bit): a few pixels.
@@ -341,13 +336,7 @@ TEST(ManyLight, GpuKeepsTheBitangentSign) {
   const Image gpu = render_lights(*ctx, scene, s, lights).image;
   const Camera& cam = scene.cameras[0];
   double err_mirrored = 0.0, err_plain = 0.0, total = 0.0;
-  for (int py = 0; py < s.height; ++py)
-    for (int px = 0; px < s.width; ++px) {
-      glm::vec3 o, d;
-      camera_ray(cam, s.width, s.height, px + 0.5f, py + 0.5f, o, d);
-      if (d.z >= 0.0f) continue;
-      const glm::vec3 x = o - d * (o.z / d.z);
-      if (std::abs(x.x) > 0.95f || std::abs(x.y) > 0.95f) continue;
+  test::for_each_plane_pixel(cam, s.width, s.height, [&](int px, int py, glm::vec3 x, glm::vec3 d) {
       for (float sign : {-1.0f, 1.0f}) {
         const shader::Receiver rec = make_receiver(scene, 0, x, glm::vec3(0, 0, 1), glm::vec4(1, 0, 0, sign), -d);
         glm::dvec3 cpu(0.0);
@@ -356,7 +345,7 @@ TEST(ManyLight, GpuKeepsTheBitangentSign) {
         (sign < 0.0f ? err_mirrored : err_plain) += diff;
         if (sign < 0.0f) total += cpu.x;
       }
-    }
+    }, 0.95f);
   std::printf("bitangent sign: mean |GPU - CPU| / mean CPU: mirrored frame %.2e, unmirrored %.2e\n",
               err_mirrored / total, err_plain / total);
   EXPECT_LT(err_mirrored / total, 1e-3);
