@@ -10,7 +10,9 @@ Gc is fixed from `vsl bench`'s column cases (it cannot be told apart from
 Gv at the sweep's one resolution); the rest is a non-negative least-squares
 fit to the plain VSL renders' median times. Error: the one-pass relMSE of
 each configuration is a V^b, V the scene's one-pass path-traced relMSE
-(which --budget's pilot measures), fitted in log-log over the scenes;
+(which --budget's pilot measures; taken from the longest path-traced runs,
+relMSE n / (1 + n / 4096), since one pass's relMSE is heavy-tailed),
+fitted in log-log over the scenes;
 the pass exponent k is the mean over scenes and configurations of the
 log-log slope of the progressive runs' relMSE against their passes.
 Prints the C++ table; --doc writes the fit against the measurements.
@@ -40,6 +42,11 @@ def nnls(a, b):
         if not neg:
             return x
         active.remove(min(neg, key=lambda i: x[i]))
+
+
+def any_ref_noise(rows, scene):
+    """Whether the sweep subtracted its reference's noise from relMSE."""
+    return any(r.get("reference_relmse") for r in rows if r["scene"] == scene)
 
 
 def main():
@@ -113,11 +120,18 @@ def main():
     # A scene's one-pass VSL error grows with its path tracer's one-pass
     # variance V (the budget's pilot measures V): relMSE = a_c V^b, b shared
     # by the configurations, fitted in log-log with one intercept each.
-    v_pt = defaultdict(list)
+    # V from the longest path-traced runs: one pass's relMSE is heavy-tailed
+    # (the hall's mean of 3 one-pass runs is 0.8x its expectation), and
+    # 1,024 passes see its tail as the pilot's variance estimate does.
+    # Measured against a 4,096-pass reference: relMSE = V (1/n + 1/4096).
+    pt_runs = defaultdict(lambda: defaultdict(list))
     for r in rows:
-        if r["method"] == "pt" and int(r["spp"]) == 1:
-            v_pt[r["scene"]].append(float(r["relmse"]))
-    v_pt = {s_: statistics.fmean(v) for s_, v in v_pt.items()}
+        if r["method"] == "pt":
+            pt_runs[r["scene"]][int(r["spp"])].append(float(r["relmse"]))
+    v_pt = {}
+    for s_, by_n in pt_runs.items():
+        n = max(by_n)
+        v_pt[s_] = statistics.fmean(by_n[n]) / (1.0 / n + (0.0 if any_ref_noise(rows, s_) else 1.0 / 4096))
     per_config = []
     for lights, nrows, cols in CONFIGS:
         per_scene = one.get((lights, cols), {})
@@ -170,7 +184,7 @@ def main():
         lines += ["", "## Error", "",
                   f"Running mean of progressive passes: relMSE ~ passes^{k:.3f} (mean of {len(slopes)} fitted slopes, "
                   f"{', '.join(f'{s:.2f}' for s in slopes)}).", "",
-                  f"One pass: relMSE = a V^{b:.3f}, V the path tracer's one-pass relMSE on the scene "
+                  f"One pass: relMSE = a V^{b:.3f}, V the path tracer's one-pass relMSE on the scene, from its longest runs "
                   f"({', '.join(f'{s_} {v:.3g}' for s_, v in sorted(v_pt.items()))}; --budget's pilot estimates it).", "",
                   "| lights | rows | cols | a | one-pass relMSE measured / predicted, per scene |", "|---|---|---|---|---|"]
         for lights, nrows, cols, a, per_scene in table:

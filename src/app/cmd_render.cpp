@@ -228,6 +228,7 @@ int cmd_render(const Options& o) {
       for (const BudgetCandidate& c : plan->candidates)
         cands.push_back({{"name", c.name},
                          {"pass_seconds", c.pass_seconds},
+                         {"pass_margin", c.pass_margin},
                          {"passes", c.passes},
                          {"relmse", std::isfinite(c.relmse) ? nlohmann::json(c.relmse) : nlohmann::json(nullptr)}});
       j["budget"] = {{"seconds", o.budget},

@@ -53,16 +53,29 @@ double relative_pass_variance(const std::vector<Image>& passes) {
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x)
       for (int c = 0; c < 3; ++c) {
-        double r = 0.0;
-        int k = 0;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int xx = x + dx, yy = y + dy;
-            if (xx < 0 || yy < 0 || xx >= W || yy >= H) continue;
-            r += mean[3 * (std::size_t(yy) * W + xx) + c], ++k;
-          }
-        r /= k;
-        sum += var[3 * (std::size_t(y) * W + x) + c] / (r * r + 0.01);
+        // r^2: the mean over the pixels around, less its own variance (the
+        // squared mean of noisy samples overstates r^2), over a box grown
+        // until that estimate's noise biases 1 / (r^2 + 0.01) by < 5 %.
+        // From 16 hall passes: 0.67x the true relMSE with a plain 3x3 mean,
+        // 0.88x debiased, 0.98x with the box grown.
+        double r2 = 0.0;
+        for (int rad = 1; rad <= 3; ++rad) {
+          double r = 0.0, noise = 0.0;
+          int k = 0;
+          for (int dy = -rad; dy <= rad; ++dy)
+            for (int dx = -rad; dx <= rad; ++dx) {
+              const int xx = x + dx, yy = y + dy;
+              if (xx < 0 || yy < 0 || xx >= W || yy >= H) continue;
+              const std::size_t j = 3 * (std::size_t(yy) * W + xx) + c;
+              r += mean[j], noise += var[j], ++k;
+            }
+          r /= k;
+          const double s2 = noise / (double(n) * k * k);  // the variance of r
+          r2 = std::max(0.0, r * r - s2);
+          const double d = r2 + 0.01;
+          if ((4.0 * r2 * s2 + 2.0 * s2 * s2) / (d * d) < 0.05) break;
+        }
+        sum += var[3 * (std::size_t(y) * W + x) + c] / (r2 + 0.01);
       }
   return sum / double(3 * px);
 }
@@ -112,10 +125,12 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   if (left <= 0.0)
     fail("--budget ", seconds, ": planning alone took ", plan.pilot_seconds, " s; give more time");
 
-  // min_passes: a VSL pass is predicted within a factor of about 2
-  // (docs/budget-model.md), so it must fit twice to keep the run in time.
+  // margin: what a pass is planned to take, in predicted passes. A VSL
+  // pass measured up to 1 / 0.77 = 1.3x its prediction (docs/budget-model.md);
+  // planned at its prediction, a choice of two passes ran one and lost to
+  // a single pass of four times the lights.
   auto add = [&](std::string name, RenderSettings s, double pass_seconds, double relmse_one_pass, double exponent,
-                 double min_passes) {
+                 double margin) {
     BudgetCandidate c;
     c.name = std::move(name);
     s.spp = kUnbounded;
@@ -123,14 +138,14 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
     s.time_limit_fits = true;
     c.settings = s;
     c.pass_seconds = pass_seconds;
-    c.passes = std::floor(left / pass_seconds);
-    c.relmse = c.passes >= min_passes ? relmse_one_pass * std::pow(c.passes, exponent)
-                                      : std::numeric_limits<double>::infinity();
+    c.pass_margin = margin;
+    c.passes = std::floor(left / (margin * pass_seconds));
+    c.relmse = c.passes >= 1.0 ? relmse_one_pass * std::pow(c.passes, exponent) : std::numeric_limits<double>::infinity();
     plan.candidates.push_back(c);
   };
   RenderSettings pt = base;
   pt.method = Method::Pt;
-  add("pt", pt, pt_pass, plan.pt_pass_variance, -1.0, 1.0);
+  add("pt", pt, pt_pass, plan.pt_pass_variance, -1.0, 1.0);  // timed by its pilot
   if (ctx && plan.gpu_calibration_ns > 0.0) {
     const double threads = std::max(1u, std::thread::hardware_concurrency());
     for (const budget_model::VslPass& v : budget_model::kVslPasses) {
@@ -141,7 +156,7 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
           vsl_pass_seconds(v, pixels, double(scene.triangle_count()), threads, plan.gpu_calibration_ns,
                            plan.cpu_calibration_ns),
           v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent),
-          budget_model::kPassExponent, 2.0);
+          budget_model::kPassExponent, 1.3);
     }
   }
   for (std::size_t i = 1; i < plan.candidates.size(); ++i)

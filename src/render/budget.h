@@ -32,7 +32,8 @@ struct BudgetCandidate {
   std::string name;          // "pt", "vsl-progressive 2500 lights, 300 rows, 300 cols"
   RenderSettings settings;   // what it would run (spp: as many passes as fit)
   double pass_seconds = 0;   // predicted
-  double passes = 0;         // that fit in the budget left
+  double pass_margin = 1;    // a pass is planned at pass_seconds times this
+  double passes = 0;         // that fit in the budget left so planned
   double relmse = 0;         // predicted after them; +inf where not one pass fits
 };
 
@@ -51,7 +52,8 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
 
 // The relative variance of one pass, var / (r^2 + 0.01) averaged over pixels
 // and channels (relMSE's form), from independent one-pass images: var per
-// pixel from the passes, r^2 from their mean over the 3x3 pixels around.
+// pixel from the passes, r^2 from their mean over the pixels around (3x3,
+// up to 7x7 where noisy), less that mean's own variance.
 double relative_pass_variance(const std::vector<Image>& passes);
 
 // One line for stderr: the choice and every candidate's prediction.

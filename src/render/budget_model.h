@@ -19,11 +19,11 @@ struct VslPass {
   double relmse_scale;
 };
 inline constexpr VslPass kVslPasses[] = {
-    {1000, 300, 100, 0.006953},
-    {2500, 300, 300, 0.004509},
-    {10000, 300, 300, 0.004052},
+    {1000, 300, 100, 0.006529},
+    {2500, 300, 300, 0.004234},
+    {10000, 300, 300, 0.003805},
 };
-inline constexpr double kPtVarianceExponent = 0.702;
+inline constexpr double kPtVarianceExponent = 0.698;
 // relMSE of the running mean ~ passes^kPassExponent.
 inline constexpr double kPassExponent = -0.220;
 

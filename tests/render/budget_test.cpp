@@ -18,7 +18,10 @@ namespace {
 // Images of value r plus Gaussian noise of sigma: var / (r^2 + 0.01) is
 // sigma^2 / (r^2 + 0.01), within the estimate's sampling error.
 TEST(Budget, PassVarianceMatchesKnownNoise) {
-  for (const auto& [r, sigma] : {std::pair{1.0f, 0.3f}, std::pair{0.2f, 0.5f}}) {
+  // The last is noisy enough that r^2 + 0.01 from the 3x3 pixels' mean,
+  // uncorrected, is 0.027 for 0.02 (the estimate 0.74x), and debiased but
+  // not widened, 1.35x from its noise.
+  for (const auto& [r, sigma] : {std::pair{1.0f, 0.3f}, std::pair{0.2f, 0.5f}, std::pair{0.1f, 1.0f}}) {
     Pcg32 rng(5, 3);
     std::vector<Image> passes;
     for (int k = 0; k < 16; ++k) {
@@ -31,8 +34,7 @@ TEST(Budget, PassVarianceMatchesKnownNoise) {
       passes.push_back(img);
     }
     const double expected = double(sigma) * sigma / (double(r) * r + 0.01);
-    // r^2 from 9 x 16 samples overestimates it by sigma^2 / 144: a few percent here.
-    EXPECT_NEAR(relative_pass_variance(passes), expected, 0.08 * expected) << r << " " << sigma;
+    EXPECT_NEAR(relative_pass_variance(passes), expected, (sigma < 1.0f ? 0.08 : 0.2) * expected) << r << " " << sigma;
   }
 }
 
@@ -53,7 +55,9 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
     double best = std::numeric_limits<double>::infinity();
     for (const BudgetCandidate& c : plan.candidates) {
       EXPECT_GT(c.pass_seconds, 0.0) << c.name;
-      EXPECT_EQ(c.passes, std::floor((seconds - plan.pilot_seconds) / c.pass_seconds)) << c.name;
+      EXPECT_GE(c.pass_margin, 1.0) << c.name;
+      EXPECT_EQ(c.passes, std::floor((seconds - plan.pilot_seconds) / (c.pass_margin * c.pass_seconds))) << c.name;
+      EXPECT_EQ(std::isfinite(c.relmse), c.passes >= 1.0) << c.name;
       EXPECT_TRUE(c.settings.time_limit_fits);
       best = std::min(best, c.relmse);
     }
