@@ -149,6 +149,14 @@ VSL_INLINE LightEval unpack_light_eval(VslLight L, PackedLightEval p) {
 // radiant intensity). diffuse_only keeps only the Lambert part of a surface
 // light's BRDF (the practical instant-radiosity approximation), as it is
 // weighted inside the full BRDF, so the diffuse-only lobe is never larger.
+// The lobe of a light with no BRDF toward w_out: a point's 1 / (4 pi), a
+// spot's cone. Apart from emission_lobe, which holds two BRDF evaluations
+// that a CPU driver would run beside it (it runs every branch).
+VSL_INLINE float point_lobe(LightEval e, vec3 w_out) {
+  if (e.kind != VL_SPOT) return 0.25f * float(VSL_INV_PI);
+  return spot_attenuation(e.n, e.L.base.x, e.L.base.y, w_out) / spot_integral(e.L.base.x, e.L.base.y);
+}
+
 VSL_INLINE vec3 emission_lobe(LightEval e, vec3 w_out, bool diffuse_only) {
   float c = dot(e.n, w_out);
   if (e.kind == VL_SURFACE) {
@@ -157,9 +165,7 @@ VSL_INLINE vec3 emission_lobe(LightEval e, vec3 w_out, bool diffuse_only) {
     return brdf_eval(e.brdf, e.frame, e.w_in, w_out) * c;
   }
   if (e.kind == VL_AREA) return vec3(max(c, 0.0f) * float(VSL_INV_PI));
-  if (e.kind == VL_POINT) return vec3(0.25f * float(VSL_INV_PI));
-  if (e.kind == VL_SPOT)
-    return vec3(spot_attenuation(e.n, e.L.base.x, e.L.base.y, w_out) / spot_integral(e.L.base.x, e.L.base.y));
+  if (e.kind == VL_POINT || e.kind == VL_SPOT) return vec3(point_lobe(e, w_out));
   return vec3(0.0f);  // directional lights have no point lobe
 }
 

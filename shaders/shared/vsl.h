@@ -236,7 +236,7 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint str
       f = brdf_eval_pdf(r.brdf, r.frame, r.w_o, w, ps_r, pdf_x) * max(cx, 0.0f);
       vec3 lobe = brdf_eval_pdf(e.brdf, e.frame, e.w_in, -w, e.spec_prob, pdf_p) * max(cp, 0.0f);
       if (!has_brdf) {
-        lobe = directional ? vec3(1.0f) : emission_lobe(e, -w, false);
+        lobe = vec3(directional ? 1.0f : point_lobe(e, -w));
         pdf_p = 0.0f;
       }
       f *= lobe;
