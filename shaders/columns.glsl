@@ -17,6 +17,8 @@ layout(constant_id = 3) const uint COLUMN_WINDOW = 128;
 layout(std140, binding = SHADE_BIND_LIGHTS) uniform Lights { VslLight lights[COLUMN_WINDOW]; };
 layout(std140, binding = SHADE_BIND_SHADOW_INFO) uniform Shadows { GpuLight shadows[COLUMN_WINDOW]; };
 layout(binding = SHADE_BIND_SHADOW) uniform sampler2DArrayShadow shadow_maps;
+// Per tile, the batch's lights it may receive (tile_cull.comp).
+layout(std430, binding = SHADE_BIND_TILE_MASKS) readonly buffer TileMasks { uint tile_masks[]; };
 layout(std140, binding = SHADE_BIND_LIGHT_EVALS) uniform Evals { PackedLightEval evals[COLUMN_WINDOW]; };
 
 layout(push_constant) uniform Push { ShadePush pc; };
@@ -36,20 +38,29 @@ vec4 shade_columns(ivec2 p) {
     float clamp_max = pc.clamp_max;
     float multiplier = pc.vsl_multiplier;
     uint pixel = uint(p.y) * pc.width + uint(p.x);
-    for (uint i = 0u; i < count; ++i) {
-      VslLight L = lights[first + i];
-      GpuLight S = shadows[first + i];
-      // Visibility from the light's centre (METHOD.md section 2), first:
-      // one filtered lookup is far cheaper than the integral it can skip.
-      // A light behind the receiver's own surface is shadowed by it: the
-      // point is never offset through its surface (a leak through thin walls).
-      vec3 to_light = light_kind(L) == VL_DIRECTIONAL ? -L.n_kind.xyz : L.p_radius.xyz - r.x;
-      if (dot(ng, to_light) <= 0.0) continue;
-      float vis = shadow_visibility(shadow_maps, S, r.x, ng, res, k_offset);
-      if (vis <= 0.0) continue;
-      uint stream = light_stream(pixel, uint(S.intensity.y), seed);
-      vec3 c = light_contribution(r, unpack_light_eval(L, evals[first + i]), stream, clamp_max, multiplier);
-      sum += (vis * S.intensity.x) * c;
+    const uint words = (COLUMN_WINDOW + 31u) / 32u;
+    uint tile = (uint(p.y) / uint(TILE_SIZE) * pc.tiles_x + uint(p.x) / uint(TILE_SIZE)) * words;
+    // The set bits of the tile's masks, lowest first: the trip count is the
+    // tile's, the same for all its pixels.
+    for (uint w = 0u; w * 32u < count; ++w) {
+      uint m = tile_masks[tile + w];
+      while (m != 0u) {
+        uint i = w * 32u + uint(findLSB(m));
+        m &= m - 1u;
+        VslLight L = lights[first + i];
+        GpuLight S = shadows[first + i];
+        // Visibility from the light's centre (METHOD.md section 2), first:
+        // one filtered lookup is far cheaper than the integral it can skip.
+        // A light behind the receiver's own surface is shadowed by it: the
+        // point is never offset through its surface (a leak through thin walls).
+        vec3 to_light = light_kind(L) == VL_DIRECTIONAL ? -L.n_kind.xyz : L.p_radius.xyz - r.x;
+        if (dot(ng, to_light) <= 0.0) continue;
+        float vis = shadow_visibility(shadow_maps, S, r.x, ng, res, k_offset);
+        if (vis <= 0.0) continue;
+        uint stream = light_stream(pixel, uint(S.intensity.y), seed);
+        vec3 c = light_contribution(r, unpack_light_eval(L, evals[first + i]), stream, clamp_max, multiplier);
+        sum += (vis * S.intensity.x) * c;
+      }
     }
   }
   return vec4(sum * pc.camera.w, pc.add_emission != 0u ? pc.camera.w : 0.0);

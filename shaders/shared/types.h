@@ -78,6 +78,9 @@ struct ShadePush {
   float clamp_max;      // vpl-clamped: largest RGB channel per light
   float vsl_multiplier; // times vsl_sample_count
   uint origin_x, origin_y;  // compute: the first pixel of the dispatch (--crop)
+  uint tiles_x;             // tiles per row of the whole image (TILE_SIZE)
+  uint area_w, area_h;      // the --crop window's size
+  uint light_cull;         // tile_cull.comp: 0 sets every bit (culling off)
 };
 
 // MRCS rows: one row per sampled pixel.
@@ -122,6 +125,12 @@ VSL_END
 #define ROWS_BIND_ROW_LIGHTS 13
 // Columns: each light's PackedLightEval (shared/light.h).
 #define SHADE_BIND_LIGHT_EVALS 14
+// Columns: per screen tile, a bit per batch light that the tile may
+// receive (shared/tile_cull.h), and the tiles' receiver bounds.
+#define SHADE_BIND_TILE_MASKS 15
+#define SHADE_BIND_TILE_BOUNDS 16
+#define SHADE_BIND_TILE_COUNTS 17  // per tile: (tile, light) pairs kept, and with receivers
+#define TILE_SIZE 8  // pixels per tile side: CONFIG_PIXEL_GROUP's workgroup
 
 // Methods (specialization constant METHOD): shared/method.h.
 #include "shared/method.h"

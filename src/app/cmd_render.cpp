@@ -197,6 +197,8 @@ int cmd_render(const Options& o) {
                    {"shadowed_lights", r.stats.lights},
                    {"shadow_maps", r.stats.shadow_maps},
                    {"shadow_triangles", r.stats.shadow_triangles},
+                   {"tile_light_pairs", r.stats.tile_light_pairs},
+                   {"tile_light_pairs_kept", r.stats.tile_light_pairs_kept},
                    {"batches", r.stats.batches},
                    {"virtual_lights", r.stats.virtual_lights},
                    {"rows", r.stats.rows},

@@ -199,6 +199,8 @@ std::string usage(const std::string& command) {
         "  --area-samples M     direct: point samples over the area lights (default 64)\n"
         "  --shadow-res P       shadow-map resolution (default 512 direct, 256 virtual lights)\n"
         "  --shadow-cull on|off draw only the triangle clusters each shadow view sees (default on)\n"
+        "  --light-cull on|off  columns: shade only the lights each 8x8 pixel tile may\n"
+        "                       receive (facing tests on the tile's bounds; default on)\n"
         "  --shadow-simplify E  simplify the shadow geometry to error E, a fraction of the\n"
         "                       scene's size; 0 = the full geometry (default 1e-4)\n"
         "  --exposure EV        PNG exposure in stops (default 0)\n"
@@ -392,6 +394,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--shadow-res") r.shadow_resolution = r.light_shadow_resolution = int(parse_int(a, value(), 16, 16384));
     else if (a == "--shadow-simplify") r.shadow_simplify = parse_float(a, value(), 0.0, 0.5);
     else if (a == "--shadow-cull") r.shadow_cull = parse_switch(a, value());
+    else if (a == "--light-cull") r.light_cull = parse_switch(a, value());
     else if (a == "--method") r.method = parse_method(value());
     else if (a == "--rows") r.rows = int(parse_int(a, value(), 1, 4096));
     else if (a == "--rows-on") r.rows_device = parse_rows_device(value());

@@ -10,6 +10,7 @@
 #include "gpu/fullscreen_pass.h"
 #include "gpu/kernel.h"
 #include "render/accumulate.h"
+#include "render/light_cull.h"
 #include "render/pass_util.h"
 #include "render/shadow_pass.h"
 #include "shaders/shade_many.comp.h"
@@ -126,6 +127,8 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   sb.push_back({SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
   sb.push_back({SHADE_BIND_SHADOW, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER});
   sb.push_back({SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
+  sb.push_back({SHADE_BIND_TILE_MASKS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+  const TileCull cull(ctx, gbuffer, W, H, window.lights, col_lights.handle(), &spec);
   std::optional<Kernel> kernel;
   std::optional<FullscreenPass> fullscreen;
   if (raster)
@@ -143,6 +146,7 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
         .sampled_image(SHADE_BIND_SHADOW, shadow.maps().view(), shadow.compare_sampler(),
                        VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)
         .buffer(SHADE_BIND_LIGHT_EVALS, dyn, col_evals.handle(), window.lights * sizeof(shader::PackedLightEval))
+        .buffer(SHADE_BIND_TILE_MASKS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, cull.masks().handle())
         .flush(ctx);
   }
 
@@ -158,13 +162,19 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
     shader::ShadePush push = batch_push;
     const uint32_t base = push.first_light / window.step * window.step;
     push.first_light -= base;
+    push.tiles_x = cull.tiles_x();
+    push.area_w = w, push.area_h = h;
+    cull.record(cb, push, uint32_t(base * sizeof(shader::VslLight)), s.light_cull);
     const std::vector<uint32_t> offsets = {uint32_t(base * sizeof(shader::VslLight)), uint32_t(base * sizeof(GpuLight)),
                                            uint32_t(base * sizeof(shader::PackedLightEval))};
     if (raster) fullscreen->record(cb, &push, area, offsets);
     else kernel->dispatch(cb, &push, offsets, (w + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP,
                           (h + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);
   };
-  return accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, st, desc);
+  Image image = accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, st, desc);
+  st.tile_light_pairs_kept += cull.pairs_kept();
+  st.tile_light_pairs += cull.pairs();
+  return image;
 }
 
 }  // namespace vsl

@@ -13,7 +13,7 @@ static_assert(sizeof(GpuShadowView) == 16);
 static_assert(sizeof(PackedLightEval) == 96);
 static_assert(sizeof(GbufferPush) == 80 && offsetof(GbufferPush, material) == 64);
 static_assert(sizeof(ShadowPush) == 16);
-static_assert(sizeof(ShadePush) == 64 && offsetof(ShadePush, normal_offset) == 40);
+static_assert(sizeof(ShadePush) == 80 && offsetof(ShadePush, normal_offset) == 40 && offsetof(ShadePush, tiles_x) == 64);
 static_assert(sizeof(RowPush) == 80 && offsetof(RowPush, row_count) == 32);
 static_assert(sizeof(ShadePush) <= 128, "push constants: 128 bytes on lavapipe");
 // The vertex layout the raster pipelines read (render/gbuffer_pass.cpp).

@@ -45,7 +45,7 @@ std::string settings_key(const RenderSettings& s) {
     << " mrcs_mix " << s.mrcs_uniform_mix << " jitter_pass " << s.jitter_pass << " pixel_centres "
     << s.pixel_centres << " area_samples " << s.area_samples << " env_samples " << s.env_samples << " shadow_res "
     << s.shadow_resolution << " normal_offset " << s.normal_offset << " shadow_simplify " << s.shadow_simplify
-    << " shadow_cull " << s.shadow_cull << " shadow_memory " << s.shadow_memory;
+    << " shadow_cull " << s.shadow_cull << " light_cull " << s.light_cull << " shadow_memory " << s.shadow_memory;
   return o.str();
 }
 
@@ -72,6 +72,8 @@ void RenderStats::accumulate(const RenderStats& pass) {
   lights = pass.lights;
   shadow_maps += pass.shadow_maps;
   shadow_triangles += pass.shadow_triangles;
+  tile_light_pairs_kept += pass.tile_light_pairs_kept;
+  tile_light_pairs += pass.tile_light_pairs;
   batches += pass.batches;
   virtual_lights += pass.virtual_lights;
   rows += pass.rows;

@@ -110,6 +110,7 @@ struct RenderSettings {
   // scene radius away; docs/bench.md measures the trade.
   float shadow_simplify = 1e-4f;
   bool shadow_cull = true;     // draw only the clusters each shadow view can see (render/shadow_clusters.h)
+  bool light_cull = true;      // columns: shade only the lights each screen tile may receive (render/light_cull.h)
   std::size_t shadow_memory = std::size_t(256) << 20;  // bytes of shadow maps per batch
   bool quiet = false;
   bool check = false;  // --check: count NaN/Inf after each stage (RenderStats::nonfinite)
@@ -125,6 +126,9 @@ struct RenderStats {
   std::size_t virtual_lights = 0;  // traced (after --indirect-only)
   std::size_t rows = 0;            // MRCS rows evaluated
   std::size_t columns = 0;         // lights shaded over the image
+  // Columns' light culling: (8x8 tile, light) pairs shaded, of those whose
+  // tile has receivers, summed over batches and --spp samples.
+  std::uint64_t tile_light_pairs_kept = 0, tile_light_pairs = 0;
   // --check: NaN/Inf values found after each stage, in order (lights, rows,
   // gbuffer, then columns or shading).
   std::vector<std::pair<std::string, std::size_t>> nonfinite;

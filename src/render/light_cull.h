@@ -1,0 +1,48 @@
+// Per-tile light culling for the columns pass (shaders/shared/tile_cull.h):
+// a pass bounding each screen tile's receivers from the G-buffer, then per
+// batch a pass writing, per tile, a bit for each light its receivers may
+// take light from. The shading pass loops over the set bits only
+// (shaders/columns.glsl), which leaves every sum as it was: a rejected pair
+// is one that every pixel of the tile would have skipped or got zero from.
+#pragma once
+
+#include <cstdint>
+
+#include "gpu/kernel.h"
+#include "gpu/resources.h"
+#include "shared/types.h"
+
+namespace vsl {
+
+class Context;
+class GbufferPass;
+
+class TileCull {
+ public:
+  // lights: the batch lights' uniform buffer, read through a dynamic window
+  // of window_lights records; spec: the shading pass's constants (METHOD,
+  // COLUMN_WINDOW).
+  TileCull(Context& ctx, const GbufferPass& gbuffer, uint32_t width, uint32_t height, uint32_t window_lights,
+           VkBuffer lights, Specialization* spec);
+
+  // Tiles per image row, for ShadePush::tiles_x.
+  uint32_t tiles_x() const { return tiles_x_; }
+  const Buffer& masks() const { return masks_; }
+  // Over every record so far: (tile, light) pairs kept, of those whose tile
+  // has receivers.
+  std::uint64_t pairs_kept() const;
+  std::uint64_t pairs() const;
+
+  // Both passes for the batch and --crop window in `push` (first_light
+  // relative to the window at lights_offset bytes), then a barrier to the
+  // shading pass. enabled = false sets every bit.
+  void record(VkCommandBuffer cb, const shader::ShadePush& push, uint32_t lights_offset, bool enabled) const;
+
+ private:
+  uint32_t tiles_x_ = 0, tiles_y_ = 0;
+  Buffer bounds_, masks_, counts_;
+  std::uint64_t count(int which) const;
+  Kernel bounds_kernel_, cull_kernel_;
+};
+
+}  // namespace vsl
