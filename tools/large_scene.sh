@@ -26,7 +26,7 @@ print(f"{sys.argv[3]:32s} {d['counts']['triangles']:7d} tris  total {d['seconds'
       f"{mem:5.0f} MB  shadow triangles/view {d['counts']['shadow_triangles'] / max(d['counts']['shadow_maps'], 1):8.0f}")
 PY
 }
-first_round=(--rows-on gpu --shadow-cull off --shadow-simplify 0 --columns-pass compute)
+first_round=(--rows-on gpu --shadow-cull off --shadow-simplify 0 --columns-pass compute --light-cull off)
 run sphere_room build/demos/sphere_room.gltf
 run sphere_room_full_shadows build/demos/sphere_room.gltf --shadow-simplify 0
 run sphere_room_first_round build/demos/sphere_room.gltf "${first_round[@]}"
