@@ -4,6 +4,10 @@
 // against the measurements to docs/budget-model.md. Costs
 // are in calibration samples: GPU ones (gpu/calibration.h) for the GPU
 // stages, CPU ones (core/cpu_calibration.h, per thread) for the host's.
+// These are the fit to the sweep of f3c4e53, before the columns' light
+// culling; a refit to the sweep rerun after it (the same errors, VSL up to
+// 20 % faster) put the fixed cost on the CPU and chose worse at 2 s (5 of 9
+// against 8 of 9 in docs/budget.md), so it was not taken.
 #pragma once
 
 #include <cstdint>
