@@ -57,7 +57,7 @@ double relative_pass_variance(const std::vector<Image>& passes) {
         // squared mean of noisy samples overstates r^2), over a box grown
         // until that estimate's noise biases 1 / (r^2 + 0.01) by < 5 %.
         // From 16 hall passes: 0.67x the true relMSE with a plain 3x3 mean,
-        // 0.88x debiased, 0.98x with the box grown.
+        // 0.88x debiased, 0.98x with the box grown (budget_test.cpp).
         double r2 = 0.0;
         for (int rad = 1; rad <= 3; ++rad) {
           double r = 0.0, noise = 0.0;

@@ -2,10 +2,13 @@
 // against noise of known variance, and a plan that is the argmin of its own
 // predictions, with every candidate's prediction consistent.
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "core/metrics.h"
 #include "core/random.h"
 #include "gpu/calibration.h"
 #include "render/budget.h"
@@ -36,6 +39,38 @@ TEST(Budget, PassVarianceMatchesKnownNoise) {
     const double expected = double(sigma) * sigma / (double(r) * r + 0.01);
     EXPECT_NEAR(relative_pass_variance(passes), expected, (sigma < 1.0f ? 0.08 : 0.2) * expected) << r << " " << sigma;
   }
+}
+
+// On a heavy-tailed scene, as the pilot sees it: 16 one-pass 32x32 images
+// of the hall, whose fireflies also inflate their own pixels' means. The
+// truth: the mean relMSE of 64 passes against an 8,192-pass reference.
+// The estimator before the r^2 correction gave 0.67x here (4 groups of 16).
+TEST(Budget, PassVarianceOfAHeavyTailedScene) {
+  const Scene scene = load_scene("hall");
+  Renderer renderer(nullptr, scene);
+  RenderSettings s;
+  s.method = Method::Pt;
+  s.width = s.height = 32;
+  s.pixel_centres = true;
+  s.quiet = true;
+  s.spp = 8192;
+  s.seed = 99;
+  const Image ref = renderer.render(s).image;
+  s.spp = 1;
+  std::vector<Image> passes;
+  double truth = 0.0;
+  for (int k = 1; k <= 64; ++k) {
+    s.seed = 7919u * std::uint64_t(k);
+    passes.push_back(renderer.render(s).image);
+    truth += compare_images(passes.back(), ref).relmse / 64.0;
+  }
+  double estimate = 0.0;
+  for (int g = 0; g < 4; ++g)
+    estimate += relative_pass_variance({passes.begin() + 16 * g, passes.begin() + 16 * (g + 1)}) / 4.0;
+  std::printf("hall 32x32: one pass's relMSE %.2f, the pilot's estimate from 16 passes %.2f (%.2fx)\n", truth,
+              estimate, estimate / truth);
+  EXPECT_GT(estimate, 0.85 * truth);
+  EXPECT_LT(estimate, 1.15 * truth);
 }
 
 TEST(Budget, ChoosesTheLowestPredictedError) {
