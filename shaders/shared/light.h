@@ -143,12 +143,6 @@ VSL_INLINE LightEval unpack_light_eval(VslLight L, PackedLightEval p) {
   return e;
 }
 
-// The light's emission lobe toward unit w_out (away from p): radiance-like
-// factor f_p(w_in, w_out) cos_p for surface lights, and the emission pattern
-// normalised to integrate to 1 for the sources (so Phi times it is the
-// radiant intensity). diffuse_only keeps only the Lambert part of a surface
-// light's BRDF (the practical instant-radiosity approximation), as it is
-// weighted inside the full BRDF, so the diffuse-only lobe is never larger.
 // The lobe of a light with no BRDF toward w_out: a point's 1 / (4 pi), a
 // spot's cone. Apart from emission_lobe, which holds two BRDF evaluations
 // that a CPU driver would run beside it (it runs every branch).
@@ -157,6 +151,12 @@ VSL_INLINE float point_lobe(LightEval e, vec3 w_out) {
   return spot_attenuation(e.n, e.L.base.x, e.L.base.y, w_out) / spot_integral(e.L.base.x, e.L.base.y);
 }
 
+// The light's emission lobe toward unit w_out (away from p): radiance-like
+// factor f_p(w_in, w_out) cos_p for surface lights, and the emission pattern
+// normalised to integrate to 1 for the sources (so Phi times it is the
+// radiant intensity). diffuse_only keeps only the Lambert part of a surface
+// light's BRDF (the practical instant-radiosity approximation), as it is
+// weighted inside the full BRDF, so the diffuse-only lobe is never larger.
 VSL_INLINE vec3 emission_lobe(LightEval e, vec3 w_out, bool diffuse_only) {
   float c = dot(e.n, w_out);
   if (e.kind == VL_SURFACE) {
