@@ -164,9 +164,9 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
     push.first_light -= base;
     push.tiles_x = cull.tiles_x();
     push.area_w = w, push.area_h = h;
-    cull.record(cb, push, uint32_t(base * sizeof(shader::VslLight)), s.light_cull);
     const std::vector<uint32_t> offsets = {uint32_t(base * sizeof(shader::VslLight)), uint32_t(base * sizeof(GpuLight)),
                                            uint32_t(base * sizeof(shader::PackedLightEval))};
+    cull.record(cb, push, offsets[0], s.light_cull);  // the same lights window
     if (raster) fullscreen->record(cb, &push, area, offsets);
     else kernel->dispatch(cb, &push, offsets, (w + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP,
                           (h + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);
