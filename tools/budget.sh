@@ -21,5 +21,6 @@ if [ "$res" != 128 ]; then
     --out "docs/images/tradeoff-$res" --table "docs/tradeoff-$res.md"
   exit $status
 fi
+scenes=$(ls build/tradeoff/tradeoff-*.csv | sed 's|.*/tradeoff-||; s|\.csv$||')
 /usr/bin/python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --doc docs/budget-model.md
-/usr/bin/python3 tools/budget_eval.py --out docs/budget.md
+/usr/bin/python3 tools/budget_eval.py --scenes "$(echo $scenes)" --out docs/budget.md

@@ -9,10 +9,11 @@ Cost of one VSL pass, in the machine's calibration samples:
 Gc is fixed from `vsl bench`'s column cases (it cannot be told apart from
 Gv at the sweep's one resolution); the rest is a non-negative least-squares
 fit to the plain VSL renders' median times. Error: the one-pass relMSE of
-each configuration is a V^b, V the scene's one-pass path-traced relMSE
-(which --budget's pilot measures; taken from the longest path-traced runs,
-relMSE n / (1 + n / 4096), since one pass's relMSE is heavy-tailed),
-fitted in log-log over the scenes;
+each configuration (less the reference's own noise) is a V^b, V the
+scene's one-pass path-traced relMSE (which --budget's pilot measures; taken
+from the longest path-traced runs, relMSE n / (1 + n / 4096), since one
+pass's relMSE is heavy-tailed), fitted in log-log over the scenes, and
+checked scene by scene against the fit to the other scenes;
 the pass exponent k is the mean over scenes and configurations of the
 log-log slope of the progressive runs' relMSE against their passes.
 Prints the C++ table; --doc writes the fit against the measurements.
@@ -28,7 +29,7 @@ import numpy as np
 
 GC = 17.5          # GPU samples per (pixel, column): keep in step with budget_model.h
 TRI_EXP = 0.3
-CONFIGS = [(1000, 300, 100), (2500, 300, 300), (10000, 300, 300)]  # lights, rows, cols
+CONFIGS = [(1000, 300, 100), (2500, 300, 300), (10000, 300, 300), (40000, 300, 1000)]  # lights, rows, cols
 
 
 def nnls(a, b):
@@ -117,13 +118,10 @@ def main():
         if len(xs) >= 2:
             slopes.append(np.polyfit(xs, ys_, 1)[0])
     k = statistics.fmean(slopes) if slopes else -0.5
-    # A scene's one-pass VSL error grows with its path tracer's one-pass
-    # variance V (the budget's pilot measures V): relMSE = a_c V^b, b shared
-    # by the configurations, fitted in log-log with one intercept each.
-    # V from the longest path-traced runs: one pass's relMSE is heavy-tailed
-    # (the hall's mean of 3 one-pass runs is 0.8x its expectation), and
-    # 1,024 passes see its tail as the pilot's variance estimate does.
-    # Measured against a 4,096-pass reference: relMSE = V (1/n + 1/4096).
+    # V, the path tracer's one-pass relMSE, from the longest path-traced runs:
+    # one pass's relMSE is heavy-tailed (the hall's mean of 3 one-pass runs
+    # is 0.8x its expectation). Measured against a 4,096-pass reference:
+    # relMSE = V (1/n + 1/4096).
     pt_runs = defaultdict(lambda: defaultdict(list))
     for r in rows:
         if r["method"] == "pt":
@@ -132,28 +130,49 @@ def main():
     for s_, by_n in pt_runs.items():
         n = max(by_n)
         v_pt[s_] = statistics.fmean(by_n[n]) / (1.0 / n + (0.0 if any_ref_noise(rows, s_) else 1.0 / 4096))
-    per_config = []
-    for lights, nrows, cols in CONFIGS:
-        per_scene = one.get((lights, cols), {})
-        if not per_scene:
-            sys.exit(f"fit_budget: no one-pass runs of {lights} lights, {cols} columns at radius scale 2")
-        pts = [(math.log(v_pt[s_]), math.log(statistics.fmean(v))) for s_, v in per_scene.items() if s_ in v_pt]
-        per_config.append(pts)
-    num = den = 0.0
-    for pts in per_config:
-        mx = statistics.fmean(p[0] for p in pts)
-        my = statistics.fmean(p[1] for p in pts)
-        num += sum((p[0] - mx) * (p[1] - my) for p in pts)
-        den += sum((p[0] - mx) ** 2 for p in pts)
-    b = num / den if den > 0 else 0.0
-    table = []
-    for (lights, nrows, cols), pts in zip(CONFIGS, per_config):
-        a = math.exp(statistics.fmean(p[1] - b * p[0] for p in pts))
-        table.append((lights, nrows, cols, a, one[(lights, cols)]))
+    # The reference's own noise, in every relMSE against it: measured by the
+    # sweep, or V / 4096.
+    ref = {s_: (max(float(r["reference_relmse"]) for r in rows if r["scene"] == s_ and r.get("reference_relmse"))
+                if any_ref_noise(rows, s_) else v_pt[s_] / 4096) for s_ in v_pt}
+    scenes = sorted(v_pt)
+
+    def one_pass(c, s_):
+        return max(statistics.fmean(one[(c[0], c[2])][s_]) - ref[s_], 1e-9)
+
+    for c in CONFIGS:
+        if any(s_ not in one.get((c[0], c[2]), {}) for s_ in scenes):
+            sys.exit(f"fit_budget: no one-pass runs of {c[0]} lights, {c[2]} columns at radius scale 2 on every scene")
+
+    def fit(cov, train):
+        """relMSE = a_c cov^b: b shared, one intercept per configuration (log-log)."""
+        num = den = 0.0
+        for c in CONFIGS:
+            xs = [math.log(cov[s_]) for s_ in train]
+            ys_ = [math.log(one_pass(c, s_)) for s_ in train]
+            mx, my = statistics.fmean(xs), statistics.fmean(ys_)
+            num += sum((x_ - mx) * (y_ - my) for x_, y_ in zip(xs, ys_))
+            den += sum((x_ - mx) ** 2 for x_ in xs)
+        b_ = num / den if den > 0 else 0.0
+        a_ = {c: math.exp(statistics.fmean(math.log(one_pass(c, s_)) - b_ * math.log(cov[s_]) for s_ in train))
+              for c in CONFIGS}
+        return a_, b_
+
+    def held_out(cov):
+        """Each scene predicted by the fit to the others: rms log error, and per scene."""
+        per = {}
+        for s_ in scenes:
+            a_, b_ = fit(cov, [t for t in scenes if t != s_])
+            per[s_] = [math.log(one_pass(c, s_) / (a_[c] * cov[s_] ** b_)) for c in CONFIGS]
+        allv = [e for v in per.values() for e in v]
+        return math.sqrt(statistics.fmean(e * e for e in allv)), per
+
+    a_v, b = fit(v_pt, scenes)
+    loo_v, per_v = held_out(v_pt)
+    table = [(c[0], c[1], c[2], a_v[c]) for c in CONFIGS]
 
     print("inline constexpr VslPass kVslPasses[] = {")
-    for lights, nrows, cols, gm, _ in table:
-        print(f"    {{{lights}, {nrows}, {cols}, {gm:.4g}}},")
+    for lights, nrows, cols, av in table:
+        print(f"    {{{lights}, {nrows}, {cols}, {av:.4g}}},")
     print("};")
     print(f"inline constexpr double kPassExponent = {k:.3f};")
     print(f"inline constexpr double kPtVarianceExponent = {b:.3f};")
@@ -165,8 +184,9 @@ def main():
 
     if args.doc:
         lines = ["# The --budget model", "",
-                 "Fitted by `python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --doc docs/budget-model.md` to the "
-                 "sweeps of `bash tools/tradeoff.sh` (128x128); the constants are in `src/render/budget_model.h`.", "",
+                 "Fitted by `python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --doc docs/budget-model.md` "
+                 "(`bash tools/budget.sh`) to the sweeps of `bash tools/tradeoff.sh` (128x128); the constants are in "
+                 "`src/render/budget_model.h`.", "",
                  "## Cost of a VSL pass", "",
                  f"GPU samples: {g0:.4g} per pass + {GC:g} per (pixel, column) + {gv:.4g} per column x triangles^{TRI_EXP}; "
                  f"CPU samples per thread: {c0:.4g} per pass + {cl:.4g} per light + {cr:.4g} per (row, light). "
@@ -184,12 +204,21 @@ def main():
         lines += ["", "## Error", "",
                   f"Running mean of progressive passes: relMSE ~ passes^{k:.3f} (mean of {len(slopes)} fitted slopes, "
                   f"{', '.join(f'{s:.2f}' for s in slopes)}).", "",
-                  f"One pass: relMSE = a V^{b:.3f}, V the path tracer's one-pass relMSE on the scene, from its longest runs "
-                  f"({', '.join(f'{s_} {v:.3g}' for s_, v in sorted(v_pt.items()))}; --budget's pilot estimates it).", "",
+                  f"One pass: relMSE = a V^{b:.3f} (less the reference's own noise), V the path tracer's one-pass "
+                  f"relMSE on the scene, from its longest runs ("
+                  + ", ".join(f"{s_} {v_pt[s_]:.3g}" for s_ in scenes) + "; --budget's pilot estimates it).", "",
                   "| lights | rows | cols | a | one-pass relMSE measured / predicted, per scene |", "|---|---|---|---|---|"]
-        for lights, nrows, cols, a, per_scene in table:
-            ps = ", ".join(f"{s_} {statistics.fmean(v):.4f} / {a * v_pt[s_] ** b:.4f}" for s_, v in sorted(per_scene.items()))
+        for lights, nrows, cols, a in table:
+            ps = ", ".join(f"{s_} {one_pass((lights, nrows, cols), s_):.4f} / {a * v_pt[s_] ** b:.4f}" for s_ in scenes)
             lines.append(f"| {lights} | {nrows} | {cols} | {a:.4g} | {ps} |")
+        lines += ["", "Held out: each scene's one-pass relMSE predicted by the same fit to the other scenes, as the "
+                  "factor e^(rms log error) over the configurations, and its bias, the geometric mean of measured over "
+                  "predicted (above 1: the model under-predicts). This is what a scene outside the sweep can expect.", "",
+                  "| held-out scene | error factor | bias |", "|---|---|---|"]
+        for s_ in scenes:
+            rv = math.sqrt(statistics.fmean(e * e for e in per_v[s_]))
+            lines.append(f"| {s_} | {math.exp(rv):.2f}x | {math.exp(statistics.fmean(per_v[s_])):.2f}x |")
+        lines.append(f"| all | {math.exp(loo_v):.2f}x | |")
         with open(args.doc + ".tmp", "w") as f:
             f.write("\n".join(lines) + "\n")
         import os

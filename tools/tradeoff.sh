@@ -10,7 +10,7 @@ bash tools/build.sh
 # figures: the defaults; `VSL_TRADEOFF_SCENES="kitchen hall tableau"
 # VSL_TRADEOFF_RES=512` the equal-time table), VSL_TRADEOFF_SET full or
 # lean the configurations; references are cached per scene and resolution.
-scenes=${VSL_TRADEOFF_SCENES:-cornell-glossy tableau hall}
+scenes=${VSL_TRADEOFF_SCENES:-cornell-glossy tableau hall kitchen gallery cornell}
 res=${VSL_TRADEOFF_RES:-128}
 out=build/tradeoff images=docs/images table=docs/tradeoff.md set=full seeds=3
 if [ "$res" != 128 ]; then
