@@ -223,9 +223,11 @@ std::string usage(const std::string& command) {
         "usage: vsl view [SCENE] [render options] [view options]\n"
         "  Opens a window on SCENE and refines it while the camera rests: every\n"
         "  frame adds one independent render (a new light set and clustering) to\n"
-        "  the mean; a moving camera shows a cheap preview instead. Takes every\n"
-        "  render option; --res is the window size (default 1280x720), and\n"
-        "  --rows/--cols default to 100/32 per frame.\n"
+        "  the mean; a moving camera shows a cheap preview instead. Takes the\n"
+        "  render options but those of a render to files (-o, --png, --spp,\n"
+        "  --time-limit, --checkpoint, --crop, --passes, --check); --res is the\n"
+        "  window size (default 1280x720), and --rows/--cols default to 100/32 per\n"
+        "  frame.\n"
         "\n"
         "  mouse: left drag orbits, right or middle drag pans, wheel zooms\n"
         "  keys:  W A S D Q E fly, R resets the camera, C prints it as render flags,\n"
@@ -261,12 +263,7 @@ std::string usage(const std::string& command) {
         "  neighbours, and prints a summary (power per bounce, radii).\n"
         "\n"
         "  --lights N           target number of virtual lights (default 10000)\n"
-        "  --budget T           choose the method and its settings for the lowest\n"
-        "                       expected error in T seconds on this machine, and\n"
-        "                       end within them (prints the choice; --stats: budget)\n"
         "  --seed S             random seed (default 1)\n"
-        "  --pixel-centres      every sample at its pixel's centre, no jitter (to compare\n"
-        "                       with centre-sampled references pixel for pixel)\n"
         "  --radius-k K         radius from the K-th nearest light (default 10)\n"
         "  --radius-scale S     radius = S * that distance (default 2)\n"
         "  --radius-constant F  constant radius F * scene bounding radius instead\n"
@@ -460,9 +457,14 @@ Options parse_options(int argc, const char* const* argv) {
   if (o.budget > 0.0)
     for (const char* f : {"--crop", "--passes"})
       if (o.given.count(f)) fail("--budget plans a whole render: drop ", f);
-  if (o.command == "view")
+  if (o.command == "view") {
     for (const char* f : {"--crop", "--passes"})
       if (o.given.count(f)) fail(f, " is for 'vsl render' (parts of an image for vsl merge), not the viewer");
+    // The viewer adds one pass per frame until closed and writes only --screenshot.
+    for (const char* f : {"-o", "--output", "--png", "--spp", "--time-limit", "--checkpoint", "--check"})
+      if (o.given.count(f))
+        fail(f, " is for 'vsl render', not the viewer (it refines one pass per frame; --frames, --screenshot)");
+  }
   if (o.given.count("--passes")) {
     if (!is_progressive(r.method))
       fail("--passes: method ", method_name(r.method), " renders in one pass; use pt or vsl-progressive");

@@ -326,6 +326,8 @@ TEST_F(Cli, ProgressiveVslPassesTimeLimitCheckpointsAndInterrupt) {
 TEST_F(Cli, FlagsOutsideTheirCommandAreRefused) {
   const std::pair<const char*, const char*> refused[] = {
       {"lights cornell --spp 4", "--spp does not apply to 'vsl lights'"},
+      {"lights cornell --budget 5", "--budget does not apply to 'vsl lights'"},
+      {"lights cornell --pixel-centres", "--pixel-centres does not apply to 'vsl lights'"},
       {"render cornell --radius-constant 0.1", "--radius-constant does not apply to 'vsl render'"},
       {"bench --lights 5", "--lights does not apply to 'vsl bench'"},
       {"compare a.exr b.exr --seed 3", "--seed does not apply to 'vsl compare'"},

@@ -193,6 +193,9 @@ TEST_F(MergeCli, BadCropAndPassesAreRefused) {
   expect_one_line_error(run_vsl(base + " --passes 0:1"), "renders in one pass");
   expect_one_line_error(run_vsl(base + " --budget 5 --crop 0,0.5,0,1"), "--budget plans a whole render");
   expect_one_line_error(run_vsl("view cornell-glossy --frames 1 --crop 0,0.5,0,1"), "not the viewer");
+  // Nor the flags of a render to files: the viewer would ignore them.
+  for (const char* f : {"-o x.exr", "--png x.png", "--spp 4", "--time-limit 3", "--checkpoint 2", "--check"})
+    expect_one_line_error(run_vsl(std::string("view cornell-glossy --frames 1 ") + f), "not the viewer");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "x.exr"));
 }
 
