@@ -346,6 +346,42 @@ bool listed_in(const std::string& text, const std::string& flag) {
   return false;
 }
 
+// The render flags that only some methods read, and those methods: given
+// with another --method (or with --budget, which runs pt or
+// vsl-progressive), they would be ignored.
+struct MethodFlag {
+  const char* flag;
+  bool (*applies)(Method);
+  const char* methods;
+};
+
+bool many(Method m) { return is_many_light(m) || m == Method::VslProgressive; }
+bool vsl_only(Method m) { return m == Method::Vsl || m == Method::VslProgressive; }
+bool gpu(Method m) { return m != Method::Pt; }
+
+const MethodFlag kMethodFlags[] = {
+    {"--lights", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
+    {"--rows", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
+    {"--cols", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
+    {"--rows-on", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
+    {"--columns-pass", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
+    {"--light-cull", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
+    {"--radius-k", vsl_only, "vsl and vsl-progressive"},
+    {"--radius-scale", vsl_only, "vsl and vsl-progressive"},
+    {"--vsl-samples", vsl_only, "vsl and vsl-progressive"},
+    {"--vsl-crease", vsl_only, "vsl and vsl-progressive"},
+    {"--radius-alpha", [](Method m) { return m == Method::VslProgressive; }, "vsl-progressive"},
+    {"--clamp", [](Method m) { return m == Method::VplClamped; }, "vpl-clamped"},
+    {"--area-samples", [](Method m) { return m == Method::Direct; }, "direct"},
+    {"--indirect-only", [](Method m) { return m != Method::Direct; }, "every method but direct (the direct light alone)"},
+    {"--time-limit", is_progressive, "pt and vsl-progressive"},
+    {"--checkpoint", is_progressive, "pt and vsl-progressive"},
+    {"--shadow-res", gpu, "the shadow-mapped methods (all but pt)"},
+    {"--shadow-cull", gpu, "the shadow-mapped methods (all but pt)"},
+    {"--shadow-simplify", gpu, "the shadow-mapped methods (all but pt)"},
+    {"--env-samples", gpu, "the shadow-mapped methods (all but pt; the path tracer samples the environment itself)"},
+};
+
 bool takes_flag(const std::string& command, const std::string& flag) {
   const std::string f = flag == "-q" ? "--quiet" : flag == "--output" ? "-o" : flag;
   if (f == "--help" || f == "-h") return true;
@@ -465,6 +501,14 @@ Options parse_options(int argc, const char* const* argv) {
       if (o.given.count(f))
         fail(f, " is for 'vsl render', not the viewer (it refines one pass per frame; --frames, --screenshot)");
   }
+  if (o.command == "render")
+    for (const MethodFlag& f : kMethodFlags) {
+      if (!o.given.count(f.flag)) continue;
+      if (o.budget > 0.0 && !f.applies(Method::Pt) && !f.applies(Method::VslProgressive))
+        fail(f.flag, " applies to ", f.methods, ", which --budget never runs (it runs pt or vsl-progressive)");
+      if (o.budget <= 0.0 && !f.applies(r.method))
+        fail(f.flag, " applies to ", f.methods, ", not --method ", method_name(r.method));
+    }
   if (o.given.count("--passes")) {
     if (!is_progressive(r.method))
       fail("--passes: method ", method_name(r.method), " renders in one pass; use pt or vsl-progressive");

@@ -120,7 +120,7 @@ TEST_F(Cli, FailedRunNeverClobbersExistingOutput) {
 
 TEST_F(Cli, RenderWritesExrPngAndStats) {
   const std::string exr = path("c.exr"), png = path("c.png"), stats = path("c.json");
-  const auto r = run_vsl("render cornell --res 48x32 --area-samples 8 --shadow-res 128 -o " + exr +
+  const auto r = run_vsl("render cornell --res 48x32 --shadow-res 128 -o " + exr +
                          " --png " + png + " --stats " + stats + " --validate");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("wrote " + exr), std::string::npos) << r.output;
@@ -146,7 +146,7 @@ TEST_F(Cli, RenderWritesExrPngAndStats) {
 
 // Synchronization validation on a whole render, not only the core checks.
 TEST_F(Cli, SyncValidationClean) {
-  const auto r = run_vsl("render cornell-glossy --quiet --res 32x32 --spp 2 --area-samples 8 --shadow-res 64 -o " +
+  const auto r = run_vsl("render cornell-glossy --quiet --res 32x32 --spp 2 --shadow-res 64 -o " +
                              path("s.exr"),
                          "VSL_VALIDATION=sync");
   EXPECT_EQ(r.status, 0) << r.output;
@@ -209,9 +209,10 @@ TEST_F(Cli, LightsBadFlags) {
 TEST_F(Cli, EveryMethodRendersCleanly) {
   for (const char* method : {"vsl", "vpl", "vpl-clamped", "direct"}) {
     const std::string stats = path(std::string(method) + ".json");
-    const auto r = run_vsl(std::string("render cornell-glossy --quiet --validate --res 32x24 --lights 800 --rows 16 --cols 24 "
-                                       "--shadow-res 64 --area-samples 8 --method ") +
-                               method + " -o " + path(std::string(method) + ".exr") + " --stats " + stats,
+    // Each method takes only its own flags (the others are refused).
+    const std::string own = std::string(method) == "direct" ? " --area-samples 8" : " --lights 800 --rows 16 --cols 24";
+    const auto r = run_vsl(std::string("render cornell-glossy --quiet --validate --res 32x24 --shadow-res 64") + own +
+                               " --method " + method + " -o " + path(std::string(method) + ".exr") + " --stats " + stats,
                            "VSL_VALIDATION=sync");
     ASSERT_EQ(r.status, 0) << method << ": " << r.output;
     EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
@@ -327,6 +328,17 @@ TEST_F(Cli, FlagsOutsideTheirCommandAreRefused) {
   const std::pair<const char*, const char*> refused[] = {
       {"lights cornell --spp 4", "--spp does not apply to 'vsl lights'"},
       {"lights cornell --budget 5", "--budget does not apply to 'vsl lights'"},
+      // Render flags that the chosen method does not read.
+      {"render cornell --method pt --lights 100", "--lights applies to the many-light methods"},
+      {"render cornell --method direct --cols 5", "not --method direct"},
+      {"render cornell --method vsl --clamp 0.1", "--clamp applies to vpl-clamped, not --method vsl"},
+      {"render cornell --method vpl --radius-scale 2", "--radius-scale applies to vsl and vsl-progressive"},
+      {"render cornell --method vsl --radius-alpha 0.5", "--radius-alpha applies to vsl-progressive"},
+      {"render cornell --method vsl --time-limit 3", "--time-limit applies to pt and vsl-progressive"},
+      {"render cornell --method pt --shadow-res 64", "not --method pt"},
+      {"render cornell --method vsl --area-samples 4", "--area-samples applies to direct"},
+      {"render cornell --method direct --indirect-only", "--indirect-only applies to every method but direct"},
+      {"render cornell --budget 5 --clamp 0.1", "which --budget never runs"},
       {"lights cornell --pixel-centres", "--pixel-centres does not apply to 'vsl lights'"},
       {"render cornell --radius-constant 0.1", "--radius-constant does not apply to 'vsl render'"},
       {"bench --lights 5", "--lights does not apply to 'vsl bench'"},

@@ -44,9 +44,10 @@ TEST(RobustnessCli, CheckReportsEveryStageClean) {
       {"pt", {"path_trace"}},
   };
   for (const auto& [method, stages] : cases) {
-    const auto r = run_vsl(std::string("render cornell-glossy --res 24x24 --lights 1000 --rows 16 --cols 16 --spp 2 ") +
-                           "--check --quiet --method " + method + " -o " + (dir / "c.exr") + " --stats " +
-                           (dir / "c.json"));
+    const bool many = std::string(method) == "vsl" || std::string(method) == "vpl-clamped";
+    const auto r = run_vsl(std::string("render cornell-glossy --res 24x24 --spp 2 ") +
+                           (many ? "--lights 1000 --rows 16 --cols 16 " : "") + "--check --quiet --method " + method +
+                           " -o " + (dir / "c.exr") + " --stats " + (dir / "c.json"));
     ASSERT_EQ(r.status, 0) << method << ": " << r.output;
     std::ifstream in(dir / "c.json");
     const nlohmann::json j = nlohmann::json::parse(in);
