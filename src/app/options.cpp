@@ -380,6 +380,8 @@ const MethodFlag kMethodFlags[] = {
     {"--shadow-cull", gpu, "the shadow-mapped methods (all but pt)"},
     {"--shadow-simplify", gpu, "the shadow-mapped methods (all but pt)"},
     {"--env-samples", gpu, "the shadow-mapped methods (all but pt; the path tracer samples the environment itself)"},
+    {"--device", gpu, "the GPU methods (all but pt, which runs on the CPU)"},
+    {"--validate", gpu, "the GPU methods (all but pt, which runs on the CPU)"},
 };
 
 bool takes_flag(const std::string& command, const std::string& flag) {

@@ -336,6 +336,7 @@ TEST_F(Cli, FlagsOutsideTheirCommandAreRefused) {
       {"render cornell --method vsl --radius-alpha 0.5", "--radius-alpha applies to vsl-progressive"},
       {"render cornell --method vsl --time-limit 3", "--time-limit applies to pt and vsl-progressive"},
       {"render cornell --method pt --shadow-res 64", "not --method pt"},
+      {"render cornell --method pt --validate", "--validate applies to the GPU methods"},
       {"render cornell --method vsl --area-samples 4", "--area-samples applies to direct"},
       {"render cornell --method direct --indirect-only", "--indirect-only applies to every method but direct"},
       {"render cornell --budget 5 --clamp 0.1", "which --budget never runs"},
