@@ -359,29 +359,34 @@ bool many(Method m) { return is_many_light(m) || m == Method::VslProgressive; }
 bool vsl_only(Method m) { return m == Method::Vsl || m == Method::VslProgressive; }
 bool gpu(Method m) { return m != Method::Pt; }
 
+constexpr const char* kManyLight = "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)";
+constexpr const char* kVsl = "vsl and vsl-progressive";
+constexpr const char* kShadowMapped = "the shadow-mapped methods (all but pt)";
+constexpr const char* kGpu = "the GPU methods (all but pt, which runs on the CPU)";
+
 const MethodFlag kMethodFlags[] = {
-    {"--lights", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
-    {"--rows", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
-    {"--cols", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
-    {"--rows-on", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
-    {"--columns-pass", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
-    {"--light-cull", many, "the many-light methods (vsl, vsl-progressive, vpl, vpl-clamped)"},
-    {"--radius-k", vsl_only, "vsl and vsl-progressive"},
-    {"--radius-scale", vsl_only, "vsl and vsl-progressive"},
-    {"--vsl-samples", vsl_only, "vsl and vsl-progressive"},
-    {"--vsl-crease", vsl_only, "vsl and vsl-progressive"},
+    {"--lights", many, kManyLight},
+    {"--rows", many, kManyLight},
+    {"--cols", many, kManyLight},
+    {"--rows-on", many, kManyLight},
+    {"--columns-pass", many, kManyLight},
+    {"--light-cull", many, kManyLight},
+    {"--radius-k", vsl_only, kVsl},
+    {"--radius-scale", vsl_only, kVsl},
+    {"--vsl-samples", vsl_only, kVsl},
+    {"--vsl-crease", vsl_only, kVsl},
     {"--radius-alpha", [](Method m) { return m == Method::VslProgressive; }, "vsl-progressive"},
     {"--clamp", [](Method m) { return m == Method::VplClamped; }, "vpl-clamped"},
     {"--area-samples", [](Method m) { return m == Method::Direct; }, "direct"},
     {"--indirect-only", [](Method m) { return m != Method::Direct; }, "every method but direct (the direct light alone)"},
     {"--time-limit", is_progressive, "pt and vsl-progressive"},
     {"--checkpoint", is_progressive, "pt and vsl-progressive"},
-    {"--shadow-res", gpu, "the shadow-mapped methods (all but pt)"},
-    {"--shadow-cull", gpu, "the shadow-mapped methods (all but pt)"},
-    {"--shadow-simplify", gpu, "the shadow-mapped methods (all but pt)"},
+    {"--shadow-res", gpu, kShadowMapped},
+    {"--shadow-cull", gpu, kShadowMapped},
+    {"--shadow-simplify", gpu, kShadowMapped},
     {"--env-samples", gpu, "the shadow-mapped methods (all but pt; the path tracer samples the environment itself)"},
-    {"--device", gpu, "the GPU methods (all but pt, which runs on the CPU)"},
-    {"--validate", gpu, "the GPU methods (all but pt, which runs on the CPU)"},
+    {"--device", gpu, kGpu},
+    {"--validate", gpu, kGpu},
 };
 
 bool takes_flag(const std::string& command, const std::string& flag) {

@@ -92,8 +92,10 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   // resolution per side; the first also builds the BVH, so it is not timed.
   RenderSettings pilot = base;
   pilot.method = Method::Pt;
-  pilot.width = std::max(8, base.width / 4);
-  pilot.height = std::max(8, base.height / 4);
+  // At least 16 pixels a side: at 32x32 an 8x8 pilot's V and pass time
+  // flipped the hall's 2 s choice between pt and VSL from run to run.
+  pilot.width = std::max(std::min(16, base.width), base.width / 4);
+  pilot.height = std::max(std::min(16, base.height), base.height / 4);
   pilot.spp = 1;
   pilot.time_limit = 0.0, pilot.checkpoint = 0;
   pilot.quiet = true;

@@ -6,7 +6,7 @@
 // Candidates: the path tracer, and progressive VSL with each per-pass
 // configuration in render/budget_model.h.
 //  - Cost. The path tracer: a pilot of a few passes at a quarter of the
-//    resolution per side, timed, scaled by the pixels. A VSL pass: the
+//    resolution per side (16 pixels at least), timed, scaled by the pixels. A VSL pass: the
 //    model fitted to the tradeoff sweeps in the machine's own units (the GPU
 //    calibration sample for columns and shadow maps, the CPU one for light
 //    tracing and rows), so that it carries over to another device, scaled
