@@ -6,11 +6,12 @@
 // Candidates: the path tracer, and progressive VSL with each per-pass
 // configuration in render/budget_model.h.
 //  - Cost. The path tracer: a pilot of a few passes at a quarter of the
-//    resolution per side (16 pixels at least), timed, scaled by the pixels. A VSL pass: the
-//    model fitted to the tradeoff sweeps in the machine's own units (the GPU
-//    calibration sample for columns and shadow maps, the CPU one for light
-//    tracing and rows), so that it carries over to another device, scaled
-//    by the scene's pixels, triangles and lights.
+//    resolution per side (16 pixels at least), timed, scaled by the
+//    pixels. A VSL pass: the model fitted to the tradeoff sweeps in the
+//    machine's own units (the GPU calibration sample for columns and
+//    shadow maps, the CPU one for light tracing and rows), so that it
+//    carries over to another device, scaled by the scene's pixels,
+//    triangles and lights.
 //  - Error. The path tracer: the pilot's per-pixel variance over
 //    (mean^2 + 0.01), V, divided by the passes. Progressive VSL: one pass's
 //    relMSE a_c V^b (a scene hard for the path tracer is harder for VSL
