@@ -8,6 +8,7 @@
 #include "gbuffer_read.glsl"
 #include "many_light.glsl"
 #include "shadow_lookup.glsl"
+#include "shared/light_shadow.h"
 
 // The batch's lights as uniform buffers, each a window of COLUMN_WINDOW
 // records at the batch's dynamic offset (render/columns.cpp): lavapipe reads
@@ -37,6 +38,7 @@ vec4 shade_columns(ivec2 p) {
     uint seed = pc.seed;
     float clamp_max = pc.clamp_max;
     float multiplier = pc.vsl_multiplier;
+    vec4 light_frame = pc.light_frame;
     uint pixel = uint(p.y) * pc.width + uint(p.x);
     const uint words = (COLUMN_WINDOW + 31u) / 32u;
     uint tile = (uint(p.y) / uint(TILE_SIZE) * pc.tiles_x + uint(p.x) / uint(TILE_SIZE)) * words;
@@ -48,7 +50,11 @@ vec4 shade_columns(ivec2 p) {
         uint i = w * 32u + uint(findLSB(m));
         m &= m - 1u;
         VslLight L = lights[first + i];
-        GpuLight S = shadows[first + i];
+        // Only the layer, range and weight are loaded: the rest follows from L.
+        GpuLight S;
+        S.shadow = shadows[first + i].shadow;
+        S.intensity = shadows[first + i].intensity;
+        light_shadow_placement(L, light_frame, S);
         // Visibility from the light's centre (METHOD.md section 2), first:
         // one filtered lookup is far cheaper than the integral it can skip.
         // A light behind the receiver's own surface is shadowed by it: the

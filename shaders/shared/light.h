@@ -82,44 +82,46 @@ VSL_INLINE LightEval light_eval(VslLight L) {
   e.kind = light_kind(L);
   e.n = vec3(L.n_kind);
   e.w_in = e.n;
+  // Every frame has n = L.n_kind and b = cross(n, t), so that a packed light
+  // need not carry them (PackedLightEval). Sources without a BRDF never
+  // sample or weight by their frame; theirs is any t.
+  vec3 unused;
   if (e.kind == VL_SURFACE) {
     e.brdf = light_brdf(L);
     e.frame = light_frame(L);
     e.w_in = vec3(L.w_in);
   } else if (e.kind == VL_AREA) {
     e.brdf = make_brdf_params(vec3(1.0f), 0.0f, 1.0f, 0.0f, 1.5f, 0.0f, vec3(0.0f));
-    e.frame.n = e.n;
-    orthonormal_basis(e.n, e.frame.t, e.frame.b);
+    orthonormal_basis(e.n, e.frame.t, unused);
   } else {
     e.brdf = make_brdf_params(vec3(0.0f), 0.0f, 1.0f, 0.0f, 1.5f, 0.0f, vec3(0.0f));
     e.frame.t = vec3(1.0f, 0.0f, 0.0f);
-    e.frame.b = vec3(0.0f, 1.0f, 0.0f);
-    e.frame.n = vec3(0.0f, 0.0f, 1.0f);
   }
+  e.frame.n = e.n;
+  e.frame.b = cross(e.frame.n, e.frame.t);
   e.spec_prob = specular_probability(e.brdf, dot(e.frame.n, e.w_in));
   return e;
 }
 
-// A LightEval as a buffer holds it (96 bytes, std430: vec4s only), made once
+// A LightEval as a buffer holds it (64 bytes, std430: vec4s only), made once
 // per light on the host, so the columns' per-pixel loop does not rebuild the
-// BRDF and frame (a cos, a sin and a normalisation) for every pixel.
+// BRDF and frame (a cos, a sin and a normalisation) for every pixel. The
+// kind, n and b come from the light itself: lavapipe loads a light's
+// records value by value for each pixel, and every value left out of them
+// saved about 1 % of the columns' time (docs/bench.md).
 struct PackedLightEval {
   vec4 base_metallic;   // brdf.base_color, brdf.metallic
-  vec4 alphas_f90;      // brdf.alpha_t, brdf.alpha_b, brdf.dielectric_f90, kind
+  vec4 alphas_f90;      // brdf.alpha_t, brdf.alpha_b, brdf.dielectric_f90, unused
   vec4 f0;              // brdf.dielectric_f0, spec_prob
-  vec4 frame_t;
-  vec4 frame_b;
-  vec4 frame_n;
+  vec4 frame_t;         // frame.t, unused
 };
 
 VSL_INLINE PackedLightEval pack_light_eval(LightEval e) {
   PackedLightEval p;
   p.base_metallic = vec4(e.brdf.base_color, e.brdf.metallic);
-  p.alphas_f90 = vec4(e.brdf.alpha_t, e.brdf.alpha_b, e.brdf.dielectric_f90, float(e.kind));
+  p.alphas_f90 = vec4(e.brdf.alpha_t, e.brdf.alpha_b, e.brdf.dielectric_f90, 0.0f);
   p.f0 = vec4(e.brdf.dielectric_f0, e.spec_prob);
   p.frame_t = vec4(e.frame.t, 0.0f);
-  p.frame_b = vec4(e.frame.b, 0.0f);
-  p.frame_n = vec4(e.frame.n, 0.0f);
   return p;
 }
 
@@ -127,7 +129,7 @@ VSL_INLINE PackedLightEval pack_light_eval(LightEval e) {
 VSL_INLINE LightEval unpack_light_eval(VslLight L, PackedLightEval p) {
   LightEval e;
   e.L = L;
-  e.kind = int(p.alphas_f90.w + 0.5f);
+  e.kind = light_kind(L);
   e.n = vec3(L.n_kind);
   e.brdf.base_color = vec3(p.base_metallic);
   e.brdf.metallic = p.base_metallic.w;
@@ -135,9 +137,9 @@ VSL_INLINE LightEval unpack_light_eval(VslLight L, PackedLightEval p) {
   e.brdf.alpha_b = p.alphas_f90.y;
   e.brdf.dielectric_f90 = p.alphas_f90.z;
   e.brdf.dielectric_f0 = vec3(p.f0);
+  e.frame.n = e.n;
   e.frame.t = vec3(p.frame_t);
-  e.frame.b = vec3(p.frame_b);
-  e.frame.n = vec3(p.frame_n);
+  e.frame.b = cross(e.frame.n, e.frame.t);
   e.w_in = e.kind == VL_SURFACE ? vec3(L.w_in) : e.n;
   e.spec_prob = p.f0.w;
   return e;

@@ -67,6 +67,7 @@ struct ShadowPush {
 
 struct ShadePush {
   vec4 camera;       // xyz camera position, w: weight of this pass (1/spp)
+  vec4 light_frame;  // columns: where the lights' maps sit (shared/light_shadow.h)
   uint first_light;  // into the light buffer
   uint light_count;
   uint add_emission;  // 1 on the first batch

@@ -1,5 +1,6 @@
 #include "render/columns.h"
 #include "shared/config.h"
+#include "shared/light_shadow.h"
 
 #include <algorithm>
 #include <numeric>
@@ -37,7 +38,7 @@ static_assert(sizeof(shader::VslLight) % 32 == 0 && sizeof(GpuLight) % 32 == 0 &
 LightWindow light_window(const VkPhysicalDeviceLimits& limits) {
   LightWindow w;
   w.lights = std::min<uint32_t>(512, limits.maxUniformBufferRange / uint32_t(sizeof(shader::VslLight)));
-  // Each record's size is a multiple of 32 bytes (128, 64, 96).
+  // Each record's size is a multiple of 32 bytes (128, 64, 64).
   const uint32_t align = uint32_t(std::max<VkDeviceSize>(1, limits.minUniformBufferOffsetAlignment));
   w.step = align / std::gcd(align, 32u);
   if (w.lights < w.step + 1) fail("device: maxUniformBufferRange ", limits.maxUniformBufferRange,
@@ -53,27 +54,19 @@ Buffer uniform_records(Context& ctx, const std::vector<T>& v, const LightWindow&
   return b;
 }
 
+// The frame light_shadow_placement places a scene's lights' maps by.
+glm::vec4 light_shadow_frame(const Scene& scene) {
+  const float R = std::max(scene.bounds.radius(), 1e-6f);
+  return glm::vec4(scene.bounds.center(), float(CONFIG_LIGHT_LIFT) * R);
+}
+
 }  // namespace
 
 GpuLight shadow_entry(const shader::VslLight& L, const Scene& scene, float weight, std::uint32_t index) {
   GpuLight g{};
-  const float R = std::max(scene.bounds.radius(), 1e-6f);
-  const int kind = shader::light_kind(L);
-  if (kind == VL_DIRECTIONAL) {
-    g.position = glm::vec4(scene.bounds.center(), float(LIGHT_DIRECTIONAL));
-    g.axis = glm::vec4(glm::vec3(L.n_kind), 0.0f);
-    g.shadow.z = 1.01f * R;
-  } else {
-    glm::vec3 p(L.p_radius);
-    // Lights on surfaces: the map's centre just off the surface, on the side
-    // the light lives on, so the surface does not shadow its own light.
-    // They emit into the hemisphere about n: a hemicube (5 views) suffices.
-    const bool hemi = kind == VL_SURFACE || kind == VL_AREA;
-    if (hemi) p += glm::vec3(L.n_kind) * (float(CONFIG_LIGHT_LIFT) * R);
-    g.position = glm::vec4(p, float(hemi ? LIGHT_HEMI : LIGHT_POINT));
-    g.axis = glm::vec4(glm::vec3(L.n_kind), 0.0f);
-    cube_range(scene, p, g);
-  }
+  shader::light_shadow_placement(L, light_shadow_frame(scene), g);
+  if (shader::light_kind(L) == VL_DIRECTIONAL) g.shadow.z = 1.01f * std::max(scene.bounds.radius(), 1e-6f);
+  else cube_range(scene, glm::vec3(g.position), g);
   g.intensity = glm::vec4(weight, float(index), 0.0f, 0.0f);
   return g;
 }
@@ -163,6 +156,7 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
     const uint32_t base = push.first_light / window.step * window.step;
     push.first_light -= base;
     push.tiles_x = cull.tiles_x();
+    push.light_frame = light_shadow_frame(scene);
     push.area_w = w, push.area_h = h;
     const std::vector<uint32_t> offsets = {uint32_t(base * sizeof(shader::VslLight)), uint32_t(base * sizeof(GpuLight)),
                                            uint32_t(base * sizeof(shader::PackedLightEval))};
