@@ -216,6 +216,11 @@ int cmd_render(const Options& o) {
       for (const auto& [stage, n] : r.stats.nonfinite) c[stage] = n;
       j["check"] = c;
     }
+    if (r.stats.rows > 0)
+      j["mrcs"] = {{"empty_columns", r.stats.mrcs_empty_columns},
+                   {"largest_weight", r.stats.mrcs_largest_weight},
+                   {"largest_weight_cluster", r.stats.mrcs_largest_weight_cluster},
+                   {"max_weight_over_size", r.stats.mrcs_max_weight_over_size}};
     j["validation_messages"] = ctx ? ctx->validation_messages() : 0;
     if (cpu)
       j["path_tracer"] = {{"passes", pt.passes},

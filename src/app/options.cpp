@@ -516,6 +516,10 @@ Options parse_options(int argc, const char* const* argv) {
       if (o.budget <= 0.0 && !f.applies(r.method))
         fail(f.flag, " applies to ", f.methods, ", not --method ", method_name(r.method));
     }
+  // --cols 0 shades every light (brute force): MRCS samples no rows.
+  if (o.command == "render" && o.budget <= 0.0 && r.cols == 0)
+    for (const char* f : {"--rows", "--rows-on"})
+      if (o.given.count(f)) fail(f, " applies to MRCS (--cols N > 0); --cols 0 shades every light and samples no rows");
   if (o.given.count("--passes")) {
     if (!is_progressive(r.method))
       fail("--passes: method ", method_name(r.method), " renders in one pass; use pt or vsl-progressive");

@@ -139,7 +139,22 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     co.clusters = uint32_t(s.cols);
     co.seed = s.cluster_seed;
     co.uniform_mix = s.mrcs_uniform_mix;
-    reps = cluster_lights(m, co);
+    ClusterStats cs;
+    std::vector<std::uint32_t> cluster_of;
+    reps = cluster_lights(m, co, &cs, &cluster_of);
+    st.mrcs_empty_columns = cs.empty_norm_columns;
+    if (!reps.empty()) {
+      std::vector<std::size_t> size(reps.size(), 0);
+      for (uint32_t k : cluster_of) ++size[k];
+      std::size_t big = 0;
+      for (std::size_t k = 0; k < reps.size(); ++k) {
+        if (reps[k].weight > reps[big].weight) big = k;
+        st.mrcs_max_weight_over_size =
+            std::max(st.mrcs_max_weight_over_size, double(reps[k].weight) / double(std::max<std::size_t>(size[k], 1)));
+      }
+      st.mrcs_largest_weight = reps[big].weight;
+      st.mrcs_largest_weight_cluster = size[big];
+    }
     st.host_seconds.emplace_back("clustering", since(t));
   }
 

@@ -78,6 +78,12 @@ void RenderStats::accumulate(const RenderStats& pass) {
   virtual_lights += pass.virtual_lights;
   rows += pass.rows;
   columns += pass.columns;
+  mrcs_empty_columns += pass.mrcs_empty_columns;
+  if (pass.mrcs_largest_weight > mrcs_largest_weight) {
+    mrcs_largest_weight = pass.mrcs_largest_weight;
+    mrcs_largest_weight_cluster = pass.mrcs_largest_weight_cluster;
+  }
+  mrcs_max_weight_over_size = std::max(mrcs_max_weight_over_size, pass.mrcs_max_weight_over_size);
   nonfinite.insert(nonfinite.end(), pass.nonfinite.begin(), pass.nonfinite.end());
 }
 

@@ -126,6 +126,16 @@ struct RenderStats {
   std::size_t virtual_lights = 0;  // traced (after --indirect-only)
   std::size_t rows = 0;            // MRCS rows evaluated
   std::size_t columns = 0;         // lights shaded over the image
+  // MRCS over the passes: lights that no row receives light from (summed;
+  // one cluster, whose representative stands for them all), the largest
+  // representative weight with its cluster's size, and the largest weight
+  // over cluster size (at most 1 / the defensive mix: a light the rows
+  // barely saw, picked by the mix; where it lights pixels no row sampled it
+  // paints a blotch).
+  std::uint64_t mrcs_empty_columns = 0;
+  double mrcs_largest_weight = 0.0;
+  std::size_t mrcs_largest_weight_cluster = 0;
+  double mrcs_max_weight_over_size = 0.0;
   // Columns' light culling: (8x8 tile, light) pairs shaded, of those whose
   // tile has receivers, summed over batches and --spp samples.
   std::uint64_t tile_light_pairs_kept = 0, tile_light_pairs = 0;

@@ -144,6 +144,43 @@ TEST_F(Cli, RenderWritesExrPngAndStats) {
     EXPECT_NE(text.find(key), std::string::npos) << key << " in " << text;
 }
 
+// --stats's MRCS diagnostics: one cluster holds every light; no
+// representative weighs more than its cluster's size over the defensive mix
+// (p >= mix / size for every light, 0.05 by default). Brute force (--cols 0,
+// or as many columns as lights) samples no rows and reports no "mrcs".
+TEST_F(Cli, StatsReportMrcsWeights) {
+  auto stats_of = [&](const std::string& flags) {
+    const std::string json = path("m.json");
+    const auto r = run_vsl("render cornell --quiet --res 32x24 --shadow-res 64 --lights 150 " + flags + " -o " +
+                           path("m.exr") + " --stats " + json);
+    EXPECT_EQ(r.status, 0) << r.output;
+    std::ifstream in(json);
+    return nlohmann::json::parse(in);
+  };
+  const nlohmann::json one = stats_of("--rows 24 --cols 1");
+  const auto n = one["counts"]["virtual_lights"].get<std::size_t>();
+  ASSERT_GT(n, 100u);
+  EXPECT_EQ(one["counts"]["columns"].get<std::size_t>(), 1u);
+  const auto& m1 = one["mrcs"];
+  EXPECT_EQ(m1["largest_weight_cluster"].get<std::size_t>(), n);
+  EXPECT_GE(m1["largest_weight"].get<double>(), 1.0);
+  EXPECT_NEAR(m1["max_weight_over_size"].get<double>(), m1["largest_weight"].get<double>() / double(n), 1e-6);
+  // The open box's walls see the light: most lights reach some row.
+  EXPECT_LT(m1["empty_columns"].get<std::size_t>(), n / 2);
+
+  for (const char* flags : {"--rows 24 --cols 8", "--rows 24 --cols 40"}) {
+    const nlohmann::json j = stats_of(flags);
+    const auto& m = j["mrcs"];
+    EXPECT_GE(m["largest_weight_cluster"].get<std::size_t>(), 1u) << flags;
+    EXPECT_LE(m["largest_weight_cluster"].get<std::size_t>(), n) << flags;
+    EXPECT_LE(m["largest_weight"].get<double>(), double(n) / 0.05 * (1.0 + 1e-6)) << flags;
+    EXPECT_GT(m["max_weight_over_size"].get<double>(), 0.0) << flags;
+    EXPECT_LE(m["max_weight_over_size"].get<double>(), 1.0 / 0.05 * (1.0 + 1e-6)) << flags;
+  }
+  EXPECT_FALSE(stats_of("--cols 0").contains("mrcs"));
+  EXPECT_FALSE(stats_of("--cols 100000").contains("mrcs"));
+}
+
 // Synchronization validation on a whole render, not only the core checks.
 TEST_F(Cli, SyncValidationClean) {
   const auto r = run_vsl("render cornell-glossy --quiet --res 32x32 --spp 2 --shadow-res 64 -o " +
@@ -340,6 +377,8 @@ TEST_F(Cli, FlagsOutsideTheirCommandAreRefused) {
       {"render cornell --method vsl --area-samples 4", "--area-samples applies to direct"},
       {"render cornell --method direct --indirect-only", "--indirect-only applies to every method but direct"},
       {"render cornell --budget 5 --clamp 0.1", "which --budget never runs"},
+      {"render cornell --cols 0 --rows 500", "--rows applies to MRCS (--cols N > 0)"},
+      {"render cornell --cols 0 --rows-on gpu", "--rows-on applies to MRCS (--cols N > 0)"},
       {"lights cornell --pixel-centres", "--pixel-centres does not apply to 'vsl lights'"},
       {"render cornell --radius-constant 0.1", "--radius-constant does not apply to 'vsl render'"},
       {"bench --lights 5", "--lights does not apply to 'vsl bench'"},
