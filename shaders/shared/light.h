@@ -107,8 +107,8 @@ VSL_INLINE LightEval light_eval(VslLight L) {
 // per light on the host, so the columns' per-pixel loop does not rebuild the
 // BRDF and frame (a cos, a sin and a normalisation) for every pixel. The
 // kind, n and b come from the light itself: lavapipe loads a light's
-// records value by value for each pixel, and every value left out of them
-// saved about 1 % of the columns' time (docs/bench.md).
+// records value by value for each pixel, and leaving these 7 values (and 7
+// of the shadow entry) out took 4.5 % off the columns (docs/bench.md).
 struct PackedLightEval {
   vec4 base_metallic;   // brdf.base_color, brdf.metallic
   vec4 alphas_f90;      // brdf.alpha_t, brdf.alpha_b, brdf.dielectric_f90, unused
