@@ -56,8 +56,7 @@ Buffer uniform_records(Context& ctx, const std::vector<T>& v, const LightWindow&
 
 // The frame light_shadow_placement places a scene's lights' maps by.
 glm::vec4 light_shadow_frame(const Scene& scene) {
-  const float R = std::max(scene.bounds.radius(), 1e-6f);
-  return glm::vec4(scene.bounds.center(), float(CONFIG_LIGHT_LIFT) * R);
+  return glm::vec4(scene.bounds.center(), float(CONFIG_LIGHT_LIFT) * shadow_radius(scene));
 }
 
 }  // namespace
@@ -65,7 +64,7 @@ glm::vec4 light_shadow_frame(const Scene& scene) {
 GpuLight shadow_entry(const shader::VslLight& L, const Scene& scene, float weight, std::uint32_t index) {
   GpuLight g{};
   shader::light_shadow_placement(L, light_shadow_frame(scene), g);
-  if (shader::light_kind(L) == VL_DIRECTIONAL) g.shadow.z = 1.01f * std::max(scene.bounds.radius(), 1e-6f);
+  if (shader::light_kind(L) == VL_DIRECTIONAL) g.shadow.z = 1.01f * shadow_radius(scene);
   else cube_range(scene, glm::vec3(g.position), g);
   g.intensity = glm::vec4(weight, float(index), 0.0f, 0.0f);
   return g;
@@ -148,6 +147,7 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   desc.shade_stage = "columns";
   desc.shadow_resolution = res;
   desc.add_emission = !s.indirect_only;  // emitters seen directly are not indirect light
+  const glm::vec4 light_frame = light_shadow_frame(scene);
   desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& batch_push, const VkRect2D& area) {
     const uint32_t w = area.extent.width, h = area.extent.height;
     // The window starts at the batch's first light rounded down to a step;
@@ -156,7 +156,7 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
     const uint32_t base = push.first_light / window.step * window.step;
     push.first_light -= base;
     push.tiles_x = cull.tiles_x();
-    push.light_frame = light_shadow_frame(scene);
+    push.light_frame = light_frame;
     push.area_w = w, push.area_h = h;
     const std::vector<uint32_t> offsets = {uint32_t(base * sizeof(shader::VslLight)), uint32_t(base * sizeof(GpuLight)),
                                            uint32_t(base * sizeof(shader::PackedLightEval))};

@@ -17,6 +17,8 @@ float luminance(const glm::vec3& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0
 
 }  // namespace
 
+float shadow_radius(const Scene& scene) { return std::max(scene.bounds.radius(), 1e-6f); }
+
 void cube_range(const Scene& scene, const glm::vec3& p, GpuLight& L) {
   const float far_z = 1.01f * (glm::length(p - scene.bounds.center()) + scene.bounds.radius()) + 1e-6f;
   L.shadow.y = float(SHADOW_NEAR_FRACTION) * far_z;
@@ -77,7 +79,7 @@ std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, 
   if (!(total > 0.0)) return out;
 
   Pcg32 rng(seed, 0xa4ea);
-  const float offset = float(CONFIG_LIGHT_LIFT) * std::max(scene.bounds.radius(), 1e-6f);
+  const float offset = float(CONFIG_LIGHT_LIFT) * shadow_radius(scene);
   for (int s = 0; s < area_samples; ++s) {
     const double u = (s + rng.uniform()) / area_samples * total;
     std::size_t t = std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin() - 1;

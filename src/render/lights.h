@@ -22,6 +22,10 @@ using shader::GpuShadowView;
 // environment_beams).
 std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, int env_samples, std::uint64_t seed);
 
+// The scene's bounding radius, never 0: what the shadow maps' ranges and
+// lifts are sized by.
+float shadow_radius(const Scene& scene);
+
 // Near plane of a cube map at `p` (shadow.y): SHADOW_NEAR_FRACTION of the
 // farthest scene point, which is shadow.z (kept for reference: the
 // projection has no far plane, shared/shadow.h).

@@ -25,6 +25,23 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// --stats's view of the clustering (RenderStats::mrcs_*).
+void record_mrcs_stats(const ClusterStats& cs, const std::vector<Representative>& reps,
+                       const std::vector<std::uint32_t>& cluster_of, RenderStats& st) {
+  st.mrcs_empty_columns = cs.empty_norm_columns;
+  if (reps.empty()) return;
+  std::vector<std::size_t> size(reps.size(), 0);
+  for (std::uint32_t k : cluster_of) ++size[k];
+  std::size_t big = 0;
+  for (std::size_t k = 0; k < reps.size(); ++k) {
+    if (reps[k].weight > reps[big].weight) big = k;
+    st.mrcs_max_weight_over_size =
+        std::max(st.mrcs_max_weight_over_size, double(reps[k].weight) / double(std::max<std::size_t>(size[k], 1)));
+  }
+  st.mrcs_largest_weight = reps[big].weight;
+  st.mrcs_largest_weight_cluster = size[big];
+}
+
 }  // namespace
 
 // Host stage: trace, size and pack the virtual lights.
@@ -142,19 +159,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     ClusterStats cs;
     std::vector<std::uint32_t> cluster_of;
     reps = cluster_lights(m, co, &cs, &cluster_of);
-    st.mrcs_empty_columns = cs.empty_norm_columns;
-    if (!reps.empty()) {
-      std::vector<std::size_t> size(reps.size(), 0);
-      for (uint32_t k : cluster_of) ++size[k];
-      std::size_t big = 0;
-      for (std::size_t k = 0; k < reps.size(); ++k) {
-        if (reps[k].weight > reps[big].weight) big = k;
-        st.mrcs_max_weight_over_size =
-            std::max(st.mrcs_max_weight_over_size, double(reps[k].weight) / double(std::max<std::size_t>(size[k], 1)));
-      }
-      st.mrcs_largest_weight = reps[big].weight;
-      st.mrcs_largest_weight_cluster = size[big];
-    }
+    record_mrcs_stats(cs, reps, cluster_of, st);
     st.host_seconds.emplace_back("clustering", since(t));
   }
 

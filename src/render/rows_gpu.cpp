@@ -26,7 +26,7 @@ ReducedMatrix rows_on_gpu(Context& ctx, const Scene& scene, const SceneGpu& gpu_
   const auto& limits = ctx.properties().limits;
   const uint32_t res = uint32_t(s.light_shadow_resolution);
   const Camera cam = active_camera(scene);
-  const glm::vec4 scene_sphere(scene.bounds.center(), std::max(scene.bounds.radius(), 1e-6f));
+  const glm::vec4 scene_sphere(scene.bounds.center(), shadow_radius(scene));
   const uint32_t R = uint32_t(pix.size());
   const uint32_t max_layers = max_shadow_layers(ctx, int(res), s.shadow_memory);
   // Rows per batch: as many cube maps as the shadow budget holds, and as
