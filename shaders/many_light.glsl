@@ -13,8 +13,9 @@ vec3 light_contribution(Receiver r, VslLight L, uint stream, float clamp_max, fl
   return light_contribution(r, L, stream, METHOD, clamp_max, multiplier, VSL_CREASE);
 }
 
-vec3 light_contribution(Receiver r, LightEval e, uint stream, float clamp_max, float multiplier) {
-  return light_contribution(r, e, stream, METHOD, clamp_max, multiplier, VSL_CREASE);
+vec3 light_contribution(Receiver r, LobeSampler lx, LightEval e, uint stream, float clamp_max,
+                        float multiplier, bool cone_only) {
+  return light_contribution(r, lx, e, stream, METHOD, clamp_max, multiplier, VSL_CREASE, cone_only);
 }
 
 #endif

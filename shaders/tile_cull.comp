@@ -5,9 +5,11 @@
 #include "shared/types.h"
 
 // Light culling, step 2: per tile of the --crop window, a bit for each of
-// the batch's lights that the tile's receivers may take light from
-// (shared/tile_cull.h); columns.glsl loops over the set bits only.
-// light_cull = 0: every bit set (culling off, for comparison).
+// the batch's lights that the tile's receivers may take light from, and a
+// second word of those of them that every receiver shades by the VSL's
+// cone-only path (shared/tile_cull.h); columns.glsl loops over the set bits
+// only, the second word's by the cone-only code. light_cull = 0: every bit
+// of the first word set, none of the second (culling off, for comparison).
 layout(local_size_x = CONFIG_ITEM_GROUP) in;
 
 layout(constant_id = 1) const int METHOD = METHOD_VSL;
@@ -31,21 +33,29 @@ void main() {
   bool vsl = METHOD != METHOD_VPL && METHOD != METHOD_VPL_CLAMPED;
   const uint words = (COLUMN_WINDOW + 31u) / 32u;
   uint kept = 0u;
+  uint cone = 0u;
   for (uint w = 0u; w < words; ++w) {
     uint m = 0u;
+    uint c = 0u;
     for (uint k = 0u; k < 32u; ++k) {
       uint li = w * 32u + k;
       if (li >= pc.light_count) break;
       VslLight L = lights[pc.first_light + li];
       float margin = vsl && L.p_radius.w > 0.0 ? float(VSL_FACING_MARGIN) : 0.0;
-      if (pc.light_cull == 0u || tile_may_receive(b, L, margin)) m |= 1u << k;
+      if (pc.light_cull == 0u || tile_may_receive(b, L, margin)) {
+        m |= 1u << k;
+        if (vsl && pc.light_cull != 0u && tile_cone_only(b, L, lobe_solid_angle(light_brdf(L)))) c |= 1u << k;
+      }
     }
-    masks[index * words + w] = m;
+    masks[index * 2u * words + w] = m;
+    masks[index * 2u * words + words + w] = c;
     kept += uint(bitCount(m));
+    cone += uint(bitCount(c));
   }
   // One invocation per tile and dispatch: no atomics needed.
   if (b.lo.w > 0.0) {
-    counts[2u * index] += kept;
-    counts[2u * index + 1u] += pc.light_count;
+    counts[3u * index] += kept;
+    counts[3u * index + 1u] += pc.light_count;
+    counts[3u * index + 2u] += cone;
   }
 }

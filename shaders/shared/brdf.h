@@ -77,12 +77,17 @@ VSL_INLINE Frame make_frame(vec3 n, vec3 tangent, float bitangent_sign, float ro
 }
 
 // GGX (Trowbridge-Reitz) anisotropic D with h in the local frame. The form
-// (th/at)^2 + (bh/ab)^2 + nh^2 avoids the 1 - nh^2 cancellation.
+// (th/at)^2 + (bh/ab)^2 + nh^2 avoids the 1 - nh^2 cancellation; it is
+// scaled by (at ab)^2 so that D costs one division (a CPU driver's divisions
+// cost ten multiplications each; at, ab >= VSL_MIN_ALPHA keeps the scaled
+// terms above float's smallest normal).
 VSL_INLINE float ggx_d(float th, float bh, float nh, float at, float ab) {
-  float x = th / at;
-  float y = bh / ab;
-  float d = x * x + y * y + nh * nh;
-  return float(VSL_INV_PI) / (at * ab * d * d);
+  float a2 = at * ab;
+  float x = th * ab;
+  float y = bh * at;
+  float z = nh * a2;
+  float d = x * x + y * y + z * z;
+  return float(VSL_INV_PI) * (a2 * a2 * a2) / (d * d);
 }
 
 // Height-correlated Smith visibility V = G / (4 |n.l| |n.v|).
@@ -206,25 +211,35 @@ VSL_INLINE float brdf_pdf(BrdfParams p, Frame f, vec3 w_o, vec3 w_i) {
 
 // brdf_eval and brdf_pdf at once, sharing h, D and the view's Smith term;
 // ps = specular_probability(p, n . w_o), which depends on the view only.
-VSL_INLINE vec3 brdf_eval_pdf(BrdfParams p, Frame f, vec3 w_o, vec3 w_i, float ps, OUT(float) pdf) {
+// vl: w_o in the frame (t, b, n); len_v: |(alpha_t vl.x, alpha_b vl.y, vl.z)|;
+// inv_g: 1 / (vl.z + len_v), G1(w_o)'s denominator. All three depend on the
+// view only, so a caller that evaluates one view toward many directions
+// passes them in (a CPU driver hoists nothing out of a loop).
+VSL_INLINE vec3 brdf_eval_pdf_view(BrdfParams p, Frame f, vec3 w_o, vec3 vl, float len_v, float inv_g,
+                                   vec3 w_i, float ps, OUT(float) pdf) {
   pdf = 0.0f;
   float nl = dot(f.n, w_i);
-  float nv = dot(f.n, w_o);
+  float nv = vl.z;
   if (nl <= 0.0f || nv <= 0.0f) return vec3(0.0f);
   // nl, nv > 0 keep w_o + w_i away from 0.
   vec3 h = normalize(w_o + w_i);
   float vh = clamp(dot(w_o, h), 0.0f, 1.0f);
-  float tv = dot(f.t, w_o);
-  float bv = dot(f.b, w_o);
   float d = ggx_d(dot(f.t, h), dot(f.b, h), dot(f.n, h), p.alpha_t, p.alpha_b);
-  // The view's |(at tv, ab bv, nv)|: in the Smith V and in G1(w_o).
-  float len_v = length(vec3(p.alpha_t * tv, p.alpha_b * bv, nv));
   float len_l = length(vec3(p.alpha_t * dot(f.t, w_i), p.alpha_b * dot(f.b, w_i), nl));
   float v = 0.5f / max(nl * len_v + nv * len_l, 1e-30f);
-  float g1 = 2.0f * nv / (nv + len_v);
-  pdf = (1.0f - ps) * nl * float(VSL_INV_PI) + ps * g1 * d / (4.0f * nv);
+  // The VNDF density D_v(h) / (4 w_o.h) = G1(w_o) D / (4 nv), G1 = 2 nv / (nv + len_v).
+  pdf = (1.0f - ps) * nl * float(VSL_INV_PI) + ps * d * (0.5f * inv_g);
   return brdf_mix(p, d * v, vh);
 }
+
+VSL_INLINE vec3 brdf_view_local(Frame f, vec3 w_o) { return vec3(dot(f.t, w_o), dot(f.b, w_o), dot(f.n, w_o)); }
+
+VSL_INLINE float brdf_view_length(BrdfParams p, vec3 vl) {
+  return length(vec3(p.alpha_t * vl.x, p.alpha_b * vl.y, vl.z));
+}
+
+// inv_g of brdf_eval_pdf_view (0 below the horizon, where nothing is evaluated).
+VSL_INLINE float brdf_view_inv_g(vec3 vl, float len_v) { return vl.z > 0.0f ? 1.0f / (vl.z + len_v) : 0.0f; }
 
 // Samples w_i with density brdf_pdf; u in [0,1)^3 (x picks the lobe). Returns
 // false when the sample falls below the horizon (it then carries no weight).

@@ -1,16 +1,22 @@
 // Per-tile light culling for the columns pass: a screen tile's receivers
-// bounded by a box of positions and a cone of geometric normals, and a
-// conservative test of whether any of them can take light from a virtual
-// light. A (tile, light) pair it rejects is one where every pixel of the
-// tile would have skipped the light (columns.glsl's facing test) or got
-// zero from it (vsl_facing, or the light's own cosine), so leaving it out of
-// the shading loop changes no sum. On a CPU driver a skipped light saves its
-// whole loop trip, which masking within the loop does not (lang.h).
+// bounded by a box of positions, a cone of geometric normals and their
+// narrowest BRDF lobe, and two conservative tests per virtual light:
+//   - whether any of them can take light from it. A (tile, light) pair it
+//     rejects is one where every pixel of the tile would have skipped the
+//     light (columns.glsl's facing test) or got zero from it (vsl_facing, or
+//     the light's own cosine), so leaving it out of the shading loop changes
+//     no sum. On a CPU driver a skipped light saves its whole loop trip,
+//     which masking within the loop does not (lang.h);
+//   - whether every one of them takes the VSL's cone-only path for it (no
+//     balance heuristic: vsl_contribution). Such pairs are shaded by a loop
+//     whose code has no BRDF strategies, which on a CPU driver costs about
+//     half of the full one (docs/bench.md).
 #ifndef VSL_SHARED_TILE_CULL_H
 #define VSL_SHARED_TILE_CULL_H
 
 #include "shared/config.h"
 #include "shared/light.h"
+#include "shared/vsl.h"
 
 VSL_BEGIN
 
@@ -18,6 +24,11 @@ struct TileBounds {
   vec4 lo;    // xyz: the receivers' smallest coordinates; w: receivers in the tile (0: none)
   vec4 hi;    // xyz: their largest
   vec4 cone;  // xyz: unit axis of their geometric normals; w: sin of the cone's half-angle (> 1: no bound)
+  // For the cone-only test, every receiver of the whole tile, also outside a
+  // --crop window (whose edge would otherwise give a tile's pixels other
+  // masks than the whole image's, and the columns' sums another order):
+  vec4 all_lo;  // xyz: their smallest coordinates; w: the narrowest lobe_solid_angle (shared/vsl.h)
+  vec4 all_hi;  // xyz: their largest
 };
 
 // Building a tile's bounds: begin, add each receiver, take the axis, widen
@@ -28,13 +39,22 @@ VSL_INLINE TileBounds tile_bounds_begin() {
   b.lo = vec4(3.4e38f, 3.4e38f, 3.4e38f, 0.0f);
   b.hi = vec4(-3.4e38f, -3.4e38f, -3.4e38f, 0.0f);
   b.cone = vec4(0.0f);
+  b.all_lo = vec4(3.4e38f, 3.4e38f, 3.4e38f, 3.4e38f);
+  b.all_hi = vec4(-3.4e38f, -3.4e38f, -3.4e38f, 0.0f);
   return b;
 }
 
+// A receiver of the --crop window.
 VSL_INLINE void tile_bounds_add(INOUT(TileBounds) b, vec3 x, vec3 ng) {
   b.lo = vec4(min(vec3(b.lo), x), b.lo.w + 1.0f);
   b.hi = vec4(max(vec3(b.hi), x), 0.0f);
   b.cone = vec4(vec3(b.cone) + normalize(ng), 0.0f);
+}
+
+// A receiver of the whole tile, in the window or not; lobe: its lobe_solid_angle.
+VSL_INLINE void tile_bounds_add_any(INOUT(TileBounds) b, vec3 x, float lobe) {
+  b.all_lo = vec4(min(vec3(b.all_lo), x), min(b.all_lo.w, lobe));
+  b.all_hi = vec4(max(vec3(b.all_hi), x), 0.0f);
 }
 
 // cone.w holds the smallest cosine to the axis until tile_bounds_finish;
@@ -101,6 +121,26 @@ VSL_INLINE bool tile_may_receive(TileBounds t, VslLight L, float facing_margin) 
     if (lead < facing_margin * near_d - 1e-6f * far) return false;
   }
   return true;
+}
+
+// Whether every receiver of the whole tile takes vsl_contribution's cone-only
+// path for L (no balance heuristic): the cone from the box's nearest point is the
+// widest any receiver sees, and it must be narrower than VSL_CONE_ONLY times
+// the narrowest lobe, the receivers' or (vsl_lobe_min) a surface light's.
+// light_lobe: lobe_solid_angle(light_brdf(L)). The slack keeps rounding of
+// either side from sending a balance-heuristic pair down the cone-only path.
+VSL_INLINE bool tile_cone_only(TileBounds t, VslLight L, float light_lobe) {
+  int kind = light_kind(L);
+  float radius = L.p_radius.w;
+  // One direction, whatever the receiver: a parallel light and a VPL.
+  if (kind == VL_DIRECTIONAL || !(radius > 0.0f)) return true;
+  vec3 p = vec3(L.p_radius);
+  vec3 d = p - clamp(p, vec3(t.all_lo), vec3(t.all_hi));
+  float d2 = dot(d, d);
+  float r2 = radius * radius;
+  float sin2 = d2 <= r2 ? 1.0f : r2 / d2;
+  float lobe = kind == VL_SURFACE ? min(t.all_lo.w, light_lobe) : t.all_lo.w;
+  return cone_solid_angle(sin2) * 1.001f < float(VSL_CONE_ONLY) * lobe;
 }
 
 VSL_END

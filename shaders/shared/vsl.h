@@ -41,25 +41,41 @@ VSL_INLINE float lobe_solid_angle(BrdfParams b) {
   return clamp(4.0f * float(VSL_PI) * a2, 1e-8f, 2.0f * float(VSL_PI));
 }
 
-// The narrower of the two lobes (receiver, and the light's for surface lights).
-VSL_INLINE float vsl_lobe_min(Receiver r, LightEval e) {
-  float lobe = lobe_solid_angle(r.brdf);
+// The narrower of the two lobes (receiver, of width receiver_width, and the
+// light's for surface lights).
+VSL_INLINE float vsl_lobe_min(float receiver_width, LightEval e) {
+  float lobe = receiver_width;
   if (e.kind == VL_SURFACE) lobe = min(lobe, lobe_solid_angle(e.brdf));
   return lobe;
 }
 
+VSL_INLINE float vsl_lobe_min(Receiver r, LightEval e) { return vsl_lobe_min(lobe_solid_angle(r.brdf), e); }
+
 // Iterations for a cone of solid angle omega (rounded): 1 when the cone is narrower
 // than both lobes, growing with the square root of how many lobe-widths fit
 // in it, times the user's multiplier, at most VSL_MAX_SAMPLES.
-VSL_INLINE uint vsl_sample_count(Receiver r, LightEval e, float sin2_a, float multiplier) {
+VSL_INLINE uint vsl_sample_count(float receiver_width, LightEval e, float sin2_a, float multiplier) {
   float omega = cone_solid_angle(sin2_a);
-  float lobe = vsl_lobe_min(r, e);
+  float lobe = vsl_lobe_min(receiver_width, e);
   float n = multiplier * (1.0f + 2.0f * sqrt(omega / lobe));
   return uint(clamp(floor(n + 0.5f), 1.0f, float(VSL_MAX_SAMPLES)));
 }
 
+VSL_INLINE uint vsl_sample_count(Receiver r, LightEval e, float sin2_a, float multiplier) {
+  return vsl_sample_count(lobe_solid_angle(r.brdf), e, sin2_a, multiplier);
+}
+
 VSL_INLINE uint vsl_sample_count(Receiver r, VslLight L, float sin2_a, float multiplier) {
   return vsl_sample_count(r, light_eval(L), sin2_a, multiplier);
+}
+
+// Whether vsl_contribution combines the three strategies for a light with
+// a sphere (r > 0, not directional) whose cone has sin^2 = sin2_a: not for
+// a far cone (one direction) nor for one much narrower than both lobes
+// (uniform cone samples). receiver_width: lobe_solid_angle of the receiver.
+VSL_INLINE bool vsl_balance(float receiver_width, LightEval e, float sin2_a) {
+  return sin2_a > float(VSL_FAR_SIN2) &&
+         !(cone_solid_angle(sin2_a) < float(VSL_CONE_ONLY) * vsl_lobe_min(receiver_width, e));
 }
 
 // The authors' crease normalisation (vsl.fx, effectiveLightArea): where
@@ -99,13 +115,16 @@ VSL_INLINE bool vsl_facing(Receiver r, VslLight L) {
   return dot(r.frame.n, to_light) > margin && dot(vec3(L.n_kind), to_light) < -margin;
 }
 
-// What a BRDF strategy samples from, built once per (pixel, light) for each
-// side: the shading frame, the view, the lobe choice and the GGX
-// visible-normal sampler's stretched view and disk frame (sample_ggx_vndf).
+// What a BRDF strategy samples from, built once per (pixel, light) for the
+// light's side and once per pixel for the receiver's (receiver_lobe): the
+// shading frame, the view, the lobe choice, the lobe's width, the view's
+// Smith length (brdf_eval_pdf_view) and the GGX visible-normal sampler's
+// stretched view and disk frame (sample_ggx_vndf).
 struct LobeSampler {
   Frame f;
   vec3 w_o;
-  float alpha_t, alpha_b, ps, nv;
+  vec3 vl;  // w_o in the frame; vl.z = n . w_o
+  float alpha_t, alpha_b, ps, len_v, inv_g, width;
   VndfFrame vndf;
 };
 
@@ -116,9 +135,23 @@ VSL_INLINE LobeSampler lobe_sampler(BrdfParams p, Frame f, vec3 w_o, float ps) {
   l.alpha_t = p.alpha_t;
   l.alpha_b = p.alpha_b;
   l.ps = ps;
-  l.nv = dot(f.n, w_o);
-  l.vndf = vndf_frame(vec3(dot(f.t, w_o), dot(f.b, w_o), l.nv), p.alpha_t, p.alpha_b);
+  l.vl = brdf_view_local(f, w_o);
+  l.len_v = brdf_view_length(p, l.vl);
+  l.inv_g = brdf_view_inv_g(l.vl, l.len_v);
+  l.width = lobe_solid_angle(p);
+  l.vndf = vndf_frame(l.vl, p.alpha_t, p.alpha_b);
   return l;
+}
+
+// The receiver's side, which depends on the pixel only: the columns build it
+// once per pixel, outside their loop over lights.
+VSL_INLINE LobeSampler receiver_lobe(Receiver r) {
+  return lobe_sampler(r.brdf, r.frame, r.w_o, specular_probability(r.brdf, dot(r.frame.n, r.w_o)));
+}
+
+// The value and density of the lobe l at w_i.
+VSL_INLINE vec3 lobe_eval_pdf(BrdfParams p, LobeSampler l, vec3 w_i, OUT(float) pdf) {
+  return brdf_eval_pdf_view(p, l.f, l.w_o, l.vl, l.len_v, l.inv_g, w_i, l.ps, pdf);
 }
 
 // One direction of strategy s for u in [0,1)^3: 0, uniform in the cone
@@ -155,10 +188,15 @@ VSL_INLINE bool vsl_direction(LobeSampler lx, LobeSampler lp, vec3 axis, float s
   w = normalize(t * local.x + b * local.y + n * local.z);
   if (vndf) w = normalize(2.0f * dot(l.w_o, w) * w - l.w_o);
   if (cone) {
-    w = cone_rim_fix(axis, sin2, w);
+    // cone_rim_fix's cheap form: rounding puts about 2e-5 of a sin^2 = 1e-6
+    // cone's samples just outside cone_contains, and far fewer of a wider
+    // one's; such a sample takes the axis, which keeps every cone sample
+    // inside cone_contains (the balance heuristic's weights rely on it)
+    // for one test instead of two and a normalisation.
+    if (!cone_contains(axis, sin2, w)) w = axis;
     return true;
   }
-  bool above = l.nv > 0.0f && dot(l.f.n, w) > 0.0f;
+  bool above = l.vl.z > 0.0f && dot(l.f.n, w) > 0.0f;
   if (light_side) w = -w;
   return above && cone_contains(axis, sin2, w);
 }
@@ -174,7 +212,13 @@ VSL_INLINE bool vsl_direction(LobeSampler lx, LobeSampler lp, vec3 axis, float s
 //   - otherwise `samples` rounds of the cone and of each BRDF strategy whose
 //     lobe is at most VSL_STRATEGY_WIDTH times the cone (point and spot
 //     lights' lobes are never sampled), under the balance heuristic.
-VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint stream, bool crease) {
+// cone_only: the caller knows the pair is no balance-heuristic case (the
+// columns' tiles, shared/tile_cull.h); as a constant it leaves the BRDF
+// strategies' code out of the shader, which a CPU driver runs whether or not
+// a pair needs it. The result is the same, as the pair takes that path anyway.
+// lx: receiver_lobe(r).
+VSL_INLINE vec3 vsl_contribution(Receiver r, LobeSampler lx, LightEval e, uint samples, uint stream,
+                                  bool crease, bool cone_only) {
   VslLight L = e.L;
   float radius = L.p_radius.w;
   bool directional = e.kind == VL_DIRECTIONAL;
@@ -198,24 +242,21 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint str
     scale = 1.0f / (crease ? vsl_light_area(r, e) : float(VSL_PI) * radius * radius);
     if (!vsl_facing(r, L)) return vec3(0.0f);
     single = sin2 <= float(VSL_FAR_SIN2);
-    mis = !single && !(omega < float(VSL_CONE_ONLY) * vsl_lobe_min(r, e));
+    mis = !cone_only && vsl_balance(lx.width, e, sin2);
     scale *= mis ? 1.0f / float(max(samples, 1u)) : omega / float(single ? 1u : max(samples, 1u));
   }
   // A BRDF strategy whose lobe is much wider than the cone lands in it
   // rarely: it is left out of the rounds and of the balance heuristic (the
   // cone's samples cover the whole cone, so the estimate stays unbiased).
-  bool use_x = omega * float(VSL_STRATEGY_WIDTH) >= lobe_solid_angle(r.brdf);
+  bool use_x = omega * float(VSL_STRATEGY_WIDTH) >= lx.width;
   bool use_p = light_has_brdf(e.kind) && omega * float(VSL_STRATEGY_WIDTH) >= lobe_solid_angle(e.brdf);
   uint strategies = 1u + (use_x ? 1u : 0u) + (use_p ? 1u : 0u);
   uint n = single ? 1u : (mis ? strategies * samples : samples);
   float pdf_cone = 1.0f / omega;
-  // Only the balance heuristic needs the receiver's lobe choice and the
-  // BRDF strategies' offsets (a CPU skips them, a CPU driver's shader not).
-  float ps_r = mis ? specular_probability(r.brdf, dot(r.frame.n, r.w_o)) : 0.0f;
+  // Only the balance heuristic needs the BRDF strategies' offsets.
   vec3 off_c = hash_unit3(stream);
   vec3 off_x = mis ? hash_unit3(stream ^ 0x68bc21ebu) : off_c;
   vec3 off_p = mis ? hash_unit3(stream ^ 0x02e5be93u) : off_c;
-  LobeSampler lx = lobe_sampler(r.brdf, r.frame, r.w_o, ps_r);
   LobeSampler lp = lobe_sampler(e.brdf, e.frame, e.w_in, e.spec_prob);
   vec3 sum = vec3(0.0f);
   uint k = 0u;
@@ -233,8 +274,8 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint str
     float pdf_x = 0.0f;
     float pdf_p = 0.0f;
     VSL_CPU_IF(ok && cx > 0.0f && (cp > 0.0f || !has_brdf)) {
-      f = brdf_eval_pdf(r.brdf, r.frame, r.w_o, w, ps_r, pdf_x) * max(cx, 0.0f);
-      vec3 lobe = brdf_eval_pdf(e.brdf, e.frame, e.w_in, -w, e.spec_prob, pdf_p) * max(cp, 0.0f);
+      f = lobe_eval_pdf(r.brdf, lx, w, pdf_x) * max(cx, 0.0f);
+      vec3 lobe = lobe_eval_pdf(e.brdf, lp, -w, pdf_p) * max(cp, 0.0f);
       if (!has_brdf) {
         lobe = vec3(directional ? 1.0f : point_lobe(e, -w));
         pdf_p = 0.0f;
@@ -253,6 +294,10 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint str
     }
   }
   return vec3(L.phi) * scale * sum;
+}
+
+VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint stream, bool crease) {
+  return vsl_contribution(r, receiver_lobe(r), e, samples, stream, crease, false);
 }
 
 VSL_INLINE vec3 vsl_contribution(Receiver r, LightEval e, uint samples, uint stream) {

@@ -199,6 +199,7 @@ int cmd_render(const Options& o) {
                    {"shadow_triangles", r.stats.shadow_triangles},
                    {"tile_light_pairs", r.stats.tile_light_pairs},
                    {"tile_light_pairs_kept", r.stats.tile_light_pairs_kept},
+                   {"tile_light_pairs_cone_only", r.stats.tile_light_pairs_cone_only},
                    {"batches", r.stats.batches},
                    {"virtual_lights", r.stats.virtual_lights},
                    {"rows", r.stats.rows},

@@ -76,7 +76,7 @@ ShadingWork shading_work(const Scene& plane, const std::vector<shader::VslLight>
         }
         const std::uint32_t n = shader::vsl_sample_count(r, e, sin2, multiplier);
         w.samples += n;
-        if (!(shader::cone_solid_angle(sin2) < float(VSL_CONE_ONLY) * shader::vsl_lobe_min(r, e))) w.mis_samples += n;
+        if (shader::vsl_balance(shader::lobe_solid_angle(r.brdf), e, sin2)) w.mis_samples += n;
       }
     }
   return w;

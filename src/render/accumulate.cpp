@@ -1,11 +1,14 @@
 #include "render/accumulate.h"
 
+#include <algorithm>
+
 #include "core/progress.h"
 #include "core/sampling.h"
 #include "render/pass_util.h"
 #include "render/readback.h"
 #include "scene/camera.h"
 #include "shared/random.h"
+#include "shared/types.h"
 
 namespace vsl {
 
@@ -14,12 +17,24 @@ VkRect2D render_area(const RenderSettings& s) {
   return {{r.x0, r.y0}, {uint32_t(r.width()), uint32_t(r.height())}};
 }
 
+// The area's 8x8 tiles whole, within the image: the G-buffer is drawn over
+// them, so that a tile at a --crop window's edge has the receivers (and so
+// the light-culling masks, shared/tile_cull.h) the whole image's tile has,
+// and a window's pixels come out bit for bit as in the whole image.
+VkRect2D tile_aligned(const VkRect2D& a, uint32_t width, uint32_t height) {
+  const uint32_t x0 = uint32_t(a.offset.x) / TILE_SIZE * TILE_SIZE, y0 = uint32_t(a.offset.y) / TILE_SIZE * TILE_SIZE;
+  const uint32_t x1 = std::min(width, (uint32_t(a.offset.x) + a.extent.width + TILE_SIZE - 1) / TILE_SIZE * TILE_SIZE);
+  const uint32_t y1 = std::min(height, (uint32_t(a.offset.y) + a.extent.height + TILE_SIZE - 1) / TILE_SIZE * TILE_SIZE);
+  return {{int32_t(x0), int32_t(y0)}, {x1 - x0, y1 - y0}};
+}
+
 Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, GbufferPass& gbuffer, ShadowPass& shadow,
                  std::vector<LightBatch> batches, const Image2D& accum, GpuTimer& timer, RenderStats& stats,
                  const AccumulateDesc& desc) {
   const uint32_t W = uint32_t(s.width), H = uint32_t(s.height);
   const Camera cam = active_camera(scene);
   const VkRect2D area = render_area(s);
+  const VkRect2D gbuffer_area = tile_aligned(area, W, H);
   if (batches.empty()) batches.push_back(LightBatch{});  // emission only
   Progress progress(desc.progress_label, long(batches.size()), s.quiet);
   for (std::size_t bi = 0; bi < batches.size(); ++bi) {
@@ -43,7 +58,7 @@ Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, Gbuf
       timer.end(cb);
       for (int sample = 0; sample < s.spp; ++sample) {
         timer.begin(cb, "gbuffer");
-        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, gbuffer_jitter(s, sample)), area);
+        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, gbuffer_jitter(s, sample)), gbuffer_area);
         timer.end(cb);
         shader::ShadePush push{};
         push.camera = glm::vec4(cam.position, 1.0f / float(s.spp));

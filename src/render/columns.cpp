@@ -120,7 +120,7 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   sb.push_back({SHADE_BIND_SHADOW, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER});
   sb.push_back({SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
   sb.push_back({SHADE_BIND_TILE_MASKS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
-  const TileCull cull(ctx, gbuffer, W, H, window.lights, col_lights.handle(), &spec);
+  const TileCull cull(ctx, gbuffer, gpu_scene.materials(), W, H, window.lights, col_lights.handle(), &spec);
   std::optional<Kernel> kernel;
   std::optional<FullscreenPass> fullscreen;
   if (raster)
@@ -168,6 +168,7 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   Image image = accumulate(ctx, scene, s, gbuffer, shadow, batches, accum, timer, st, desc);
   st.tile_light_pairs_kept += cull.pairs_kept();
   st.tile_light_pairs += cull.pairs();
+  st.tile_light_pairs_cone_only += cull.pairs_cone_only();
   return image;
 }
 

@@ -74,6 +74,7 @@ void RenderStats::accumulate(const RenderStats& pass) {
   shadow_triangles += pass.shadow_triangles;
   tile_light_pairs_kept += pass.tile_light_pairs_kept;
   tile_light_pairs += pass.tile_light_pairs;
+  tile_light_pairs_cone_only += pass.tile_light_pairs_cone_only;
   batches += pass.batches;
   virtual_lights += pass.virtual_lights;
   rows += pass.rows;

@@ -137,8 +137,9 @@ struct RenderStats {
   std::size_t mrcs_largest_weight_cluster = 0;
   double mrcs_max_weight_over_size = 0.0;
   // Columns' light culling: (8x8 tile, light) pairs shaded, of those whose
-  // tile has receivers, summed over batches and --spp samples.
-  std::uint64_t tile_light_pairs_kept = 0, tile_light_pairs = 0;
+  // tile has receivers, summed over batches and --spp samples; of those
+  // shaded, the pairs the cone-only loop took.
+  std::uint64_t tile_light_pairs_kept = 0, tile_light_pairs = 0, tile_light_pairs_cone_only = 0;
   // --check: NaN/Inf values found after each stage, in order (lights, rows,
   // gbuffer, then columns or shading).
   std::vector<std::pair<std::string, std::size_t>> nonfinite;

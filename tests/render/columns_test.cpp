@@ -1,7 +1,8 @@
 // The column pass in its two forms (a compute pass adding into a storage
 // image, a full-screen fragment pass blending into an attachment) shades
 // the same sums: the same image within float rounding. Its per-tile light
-// culling (render/light_cull.h) leaves out only pairs that add nothing.
+// culling (render/light_cull.h) leaves out only pairs that add nothing, and
+// its cone-only loop gives what the full one would.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -94,7 +95,15 @@ TEST(Columns, LightCullingLeavesTheImage) {
         EXPECT_LT(worst, 1e-6) << what;
         if (std::string(c.name) == "cornell-glossy") {
           EXPECT_LT(double(on.stats.tile_light_pairs_kept), 0.9 * double(on.stats.tile_light_pairs)) << what;
+          // Both of the shading loops ran: the VSL's cone-only one and the full one.
+          if (m == Method::Vsl) {
+            EXPECT_GT(on.stats.tile_light_pairs_cone_only, 0u) << what;
+            EXPECT_LT(on.stats.tile_light_pairs_cone_only, on.stats.tile_light_pairs_kept) << what;
+          }
         }
+        // Only the VSL has a cone-only path, and culling off sends every pair the full way.
+        if (m != Method::Vsl) EXPECT_EQ(on.stats.tile_light_pairs_cone_only, 0u) << what;
+        EXPECT_EQ(off.stats.tile_light_pairs_cone_only, 0u) << what;
       }
   EXPECT_EQ(ctx->validation_messages(), 0);
 }

@@ -4,7 +4,9 @@
 // and it must reject the pairs it exists for: lights on the tile's own
 // plane, behind it, or facing away from it. Random tiles of receivers
 // (flat, tilted, curved, with spread normals) against random lights of
-// every kind, each pair checked pixel by pixel.
+// every kind, each pair checked pixel by pixel. And the cone-only flag: a
+// pair it marks must take vsl_contribution's cone-only path at every pixel,
+// so that the columns' lean loop gives what the full one would.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,11 +23,15 @@ namespace {
 
 struct Pixel {
   vec3 x, ng;
+  float lobe = 2.0f * float(VSL_PI);  // lobe_solid_angle of its BRDF
 };
 
 TileBounds bounds_of(const std::vector<Pixel>& px) {
   TileBounds b = tile_bounds_begin();
-  for (const Pixel& p : px) tile_bounds_add(b, p.x, p.ng);
+  for (const Pixel& p : px) {
+    tile_bounds_add(b, p.x, p.ng);
+    tile_bounds_add_any(b, p.x, p.lobe);
+  }
   tile_bounds_axis(b);
   for (const Pixel& p : px) tile_bounds_widen(b, p.ng);
   tile_bounds_finish(b);
@@ -157,6 +163,84 @@ TEST(TileCull, RejectsLightsOnBehindAndFacingAwayFromTheTile) {
   EXPECT_TRUE(tile_may_receive(b, edge, m));
   // A tile with no receivers takes nothing.
   EXPECT_FALSE(tile_may_receive(bounds_of({}), light(vec3(0.3f, 1.0f, 0.3f), vec3(0, -1, 0), VL_POINT, 0.0f), m));
+}
+
+// A glTF material: rough or sharp, dielectric or metal, sometimes without a
+// specular lobe at all.
+BrdfParams random_brdf(Pcg32& rng) {
+  const float roughness = rng.uniform() < 0.3f ? 0.02f + 0.1f * rng.uniform() : rng.uniform();
+  const float metallic = rng.uniform() < 0.3f ? 1.0f : (rng.uniform() < 0.5f ? 0.0f : rng.uniform());
+  const float specular = rng.uniform() < 0.1f ? 0.0f : 1.0f;
+  return make_brdf_params(vec3(0.7f), metallic, roughness, 0.0f, 1.5f, specular, vec3(1.0f));
+}
+
+TEST(TileCull, ConeOnlyPairsTakeTheConeOnlyPathAtEveryPixel) {
+  Pcg32 rng(23, 9);
+  int pairs = 0, cone = 0, balance = 0, could = 0, wrong = 0, differ = 0;
+  for (int tile = 0; tile < 300; ++tile) {
+    std::vector<Pixel> px = random_tile(rng, tile % 3);
+    // One material per tile, as most screen tiles are, or one per pixel.
+    const bool mixed = tile % 4 == 0;
+    std::vector<BrdfParams> brdf;
+    const BrdfParams one = random_brdf(rng);
+    for (Pixel& q : px) {
+      brdf.push_back(mixed ? random_brdf(rng) : one);
+      q.lobe = lobe_solid_angle(brdf.back());
+    }
+    const TileBounds b = bounds_of(px);
+    const vec3 centre = 0.5f * (vec3(b.lo) + vec3(b.hi));
+    for (int l = 0; l < 40; ++l) {
+      const int kind = int(rng.uniform() * 5.0f) % 5;
+      // From inside the sphere's reach to far off, on the receivers' side.
+      const float dist = 0.02f * std::pow(200.0f, rng.uniform());
+      const vec3 p = centre + dist * normalize(px[0].ng + 0.8f * unit(rng));
+      const float radius = rng.uniform() < 0.1f ? 0.0f : 0.05f * rng.uniform();
+      VslLight L = light(p, normalize(centre - p + 0.3f * dist * unit(rng)), kind, radius);
+      const BrdfParams lb = random_brdf(rng);
+      L.base = vec4(lb.base_color, 0.0f);
+      L.w_in = vec4(L.n_kind.x, L.n_kind.y, L.n_kind.z, lb.metallic);
+      L.phi = vec4(1.0f, 1.0f, 1.0f, std::sqrt(lb.alpha_b));
+      L.specular = vec4(1.0f, 1.0f, 1.0f, lb.dielectric_f90);
+      L.extra = vec4(1.5f, 1.0f, 1.0f, 1.0f);
+      L.tangent = vec4(normalize(cross(vec3(L.n_kind), vec3(0.3f, 0.5f, 0.8f))), 0.0f);
+      const LightEval e = light_eval(L);
+      const bool flagged = tile_cone_only(b, L, lobe_solid_angle(light_brdf(L)));
+      bool any_balance = false;
+      for (std::size_t i = 0; i < px.size(); ++i) {
+        Receiver r{};
+        r.x = px[i].x;
+        r.brdf = brdf[i];
+        r.frame = make_frame(px[i].ng, vec3(0.3f, 0.5f, 0.8f), 1.0f, 0.0f);
+        r.w_o = normalize(px[i].ng + 0.5f * unit(rng));
+        vec3 axis;
+        const float sin2 = vsl_cone(r, L, axis);
+        const bool sphere = kind != VL_DIRECTIONAL && radius > 0.0f;
+        const bool bal = sphere && vsl_balance(lobe_solid_angle(r.brdf), e, sin2);
+        any_balance = any_balance || bal;
+        if (!flagged) continue;
+        wrong += bal ? 1 : 0;
+        // The lean path's value is the full one's, bit for bit.
+        const uint32_t n = vsl_sample_count(r, e, sin2, 1.0f);
+        const LobeSampler lx = receiver_lobe(r);
+        const vec3 lean = vsl_contribution(r, lx, e, n, 77u + uint32_t(i), false, true);
+        const vec3 full = vsl_contribution(r, lx, e, n, 77u + uint32_t(i), false, false);
+        differ += (lean.x != full.x || lean.y != full.y || lean.z != full.z) ? 1 : 0;
+      }
+      ++pairs;
+      cone += flagged ? 1 : 0;
+      balance += any_balance ? 1 : 0;
+      could += any_balance ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(wrong, 0) << "pixels of flagged pairs that combine the strategies";
+  EXPECT_EQ(differ, 0);
+  // Not vacuous either way, and not needlessly strict: most of the pairs
+  // that could go the lean way do.
+  EXPECT_GT(cone, pairs / 5) << "of " << pairs;
+  EXPECT_GT(balance, pairs / 5) << "of " << pairs;
+  EXPECT_GT(cone, could * 6 / 10) << "of " << could << " whose pixels are all cone-only";
+  std::printf("%d pairs: %d flagged cone-only, %d with no balance-heuristic pixel, %d with some\n", pairs, cone,
+              could, balance);
 }
 
 }  // namespace
