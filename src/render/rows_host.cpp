@@ -49,6 +49,7 @@ ReducedMatrix rows_on_host(const Scene& scene, const RayScene& rays, const std::
   const uint32_t light_block = 512;
   const std::size_t blocks_per_row = (m.cols + light_block - 1) / light_block;
   std::vector<shader::Receiver> receivers(m.rows);
+  std::vector<shader::LobeSampler> lobes(m.rows);  // each row's receiver_lobe, once
   std::vector<glm::vec3> normals(m.rows);
   std::vector<char> hit_any(m.rows, 0);
   tbb::parallel_for(uint32_t(0), m.rows, [&](uint32_t i) {
@@ -59,6 +60,7 @@ ReducedMatrix rows_on_host(const Scene& scene, const RayScene& rays, const std::
     const SurfacePoint sp = surface_at(scene, hit, d);
     if (sp.material < 0) return;
     receivers[i] = make_receiver(scene, sp, -d);
+    lobes[i] = shader::receiver_lobe(receivers[i]);
     normals[i] = sp.ng;
     hit_any[i] = 1;
   });
@@ -80,8 +82,9 @@ ReducedMatrix rows_on_host(const Scene& scene, const RayScene& rays, const std::
         glm::vec3* row = &m.rgb[std::size_t(i) * m.cols];
         for (uint32_t j = j0; j < j1; ++j) {
           const shader::VslLight& L = lights[j];
-          const glm::vec3 c = shader::light_contribution(receivers[i], evals[j], shader::light_stream(pixel, j, seed), method,
-                                                         s.clamp, s.vsl_samples, s.vsl_crease);
+          const glm::vec3 c = shader::light_contribution(receivers[i], lobes[i], evals[j],
+                                                         shader::light_stream(pixel, j, seed), method, s.clamp,
+                                                         s.vsl_samples, s.vsl_crease, false);
           if (!(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f)) continue;
           if (light_visible(rays, receivers[i].x, normals[i], L, magnitude)) row[j] = c;
         }
