@@ -264,6 +264,14 @@ TEST_F(Cli, EveryMethodRendersCleanly) {
       EXPECT_EQ(j["counts"]["rows"].get<int>(), 16);
       for (const char* stage : {"shadow_maps", "columns", "gbuffer"})
         EXPECT_TRUE(j["gpu_seconds"].contains(stage)) << method << " " << stage;
+      // The light culling's pairs: kept of all, and of those the cone-only loop's (the VSL's only).
+      const auto all = j["counts"]["tile_light_pairs"].get<std::uint64_t>();
+      const auto kept = j["counts"]["tile_light_pairs_kept"].get<std::uint64_t>();
+      const auto cone = j["counts"]["tile_light_pairs_cone_only"].get<std::uint64_t>();
+      EXPECT_GT(all, 0u) << method;
+      EXPECT_LE(kept, all) << method;
+      EXPECT_LE(cone, kept) << method;
+      if (std::string(method) != "vsl") EXPECT_EQ(cone, 0u) << method;
       // The rows run on the host by default (--rows-on host).
       for (const char* stage : {"bvh", "lights", "rows", "clustering"})
         EXPECT_TRUE(j["host_seconds"].contains(stage)) << stage;
