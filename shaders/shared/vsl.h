@@ -248,8 +248,9 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LobeSampler lx, LightEval e, uint s
   // A BRDF strategy whose lobe is much wider than the cone lands in it
   // rarely: it is left out of the rounds and of the balance heuristic (the
   // cone's samples cover the whole cone, so the estimate stays unbiased).
+  LobeSampler lp = lobe_sampler(e.brdf, e.frame, e.w_in, e.spec_prob);
   bool use_x = omega * float(VSL_STRATEGY_WIDTH) >= lx.width;
-  bool use_p = light_has_brdf(e.kind) && omega * float(VSL_STRATEGY_WIDTH) >= lobe_solid_angle(e.brdf);
+  bool use_p = light_has_brdf(e.kind) && omega * float(VSL_STRATEGY_WIDTH) >= lp.width;
   uint strategies = 1u + (use_x ? 1u : 0u) + (use_p ? 1u : 0u);
   uint n = single ? 1u : (mis ? strategies * samples : samples);
   float pdf_cone = 1.0f / omega;
@@ -257,7 +258,6 @@ VSL_INLINE vec3 vsl_contribution(Receiver r, LobeSampler lx, LightEval e, uint s
   vec3 off_c = hash_unit3(stream);
   vec3 off_x = mis ? hash_unit3(stream ^ 0x68bc21ebu) : off_c;
   vec3 off_p = mis ? hash_unit3(stream ^ 0x02e5be93u) : off_c;
-  LobeSampler lp = lobe_sampler(e.brdf, e.frame, e.w_in, e.spec_prob);
   vec3 sum = vec3(0.0f);
   uint k = 0u;
   int s = 0;

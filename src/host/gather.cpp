@@ -33,11 +33,12 @@ glm::dvec3 gather(const RayScene& rays, const std::vector<shader::VslLight>& lig
                   const shader::Receiver& r, glm::vec3 ng, std::uint32_t point,
                   const GatherOptions& opt, float scene_magnitude) {
   glm::dvec3 sum(0.0);
+  const shader::LobeSampler lx = shader::receiver_lobe(r);  // the point's side, once for every light
   for (std::uint32_t j = 0; j < lights.size(); ++j) {
     const shader::VslLight& L = lights[j];
     if (opt.indirect_only && L.extra.z < 0.5f) continue;
-    const glm::vec3 c = shader::light_contribution(r, L, shader::light_stream(point, j, opt.seed), int(opt.method),
-                                                   opt.clamp, opt.sample_multiplier, opt.crease);
+    const glm::vec3 c = shader::light_contribution(r, lx, shader::light_eval(L), shader::light_stream(point, j, opt.seed),
+                                                   int(opt.method), opt.clamp, opt.sample_multiplier, opt.crease, false);
     if (c.x <= 0.0f && c.y <= 0.0f && c.z <= 0.0f) continue;
     if (!light_visible(rays, r.x, ng, L, scene_magnitude)) continue;
     sum += glm::dvec3(c);

@@ -110,7 +110,7 @@ struct RenderSettings {
   // scene radius away; docs/bench.md measures the trade.
   float shadow_simplify = 1e-4f;
   bool shadow_cull = true;     // draw only the clusters each shadow view can see (render/shadow_clusters.h)
-  bool light_cull = true;      // columns: shade only the lights each screen tile may receive (render/light_cull.h)
+  bool light_cull = true;      // columns: shade only the lights each screen tile may receive, cone-only ones by the lean loop (render/light_cull.h)
   std::size_t shadow_memory = std::size_t(256) << 20;  // bytes of shadow maps per batch
   bool quiet = false;
   bool check = false;  // --check: count NaN/Inf after each stage (RenderStats::nonfinite)

@@ -271,7 +271,9 @@ TEST_F(Cli, EveryMethodRendersCleanly) {
       EXPECT_GT(all, 0u) << method;
       EXPECT_LE(kept, all) << method;
       EXPECT_LE(cone, kept) << method;
-      if (std::string(method) != "vsl") EXPECT_EQ(cone, 0u) << method;
+      if (std::string(method) != "vsl") {
+        EXPECT_EQ(cone, 0u) << method;
+      }
       // The rows run on the host by default (--rows-on host).
       for (const char* stage : {"bvh", "lights", "rows", "clustering"})
         EXPECT_TRUE(j["host_seconds"].contains(stage)) << stage;

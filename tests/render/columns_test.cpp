@@ -102,7 +102,9 @@ TEST(Columns, LightCullingLeavesTheImage) {
           }
         }
         // Only the VSL has a cone-only path, and culling off sends every pair the full way.
-        if (m != Method::Vsl) EXPECT_EQ(on.stats.tile_light_pairs_cone_only, 0u) << what;
+        if (m != Method::Vsl) {
+          EXPECT_EQ(on.stats.tile_light_pairs_cone_only, 0u) << what;
+        }
         EXPECT_EQ(off.stats.tile_light_pairs_cone_only, 0u) << what;
       }
   EXPECT_EQ(ctx->validation_messages(), 0);
