@@ -1,11 +1,13 @@
 // vsl render --budget: the run ends within a band of its budget, prints and
 // records its choice, and its error is no worse than the fixed choices it
-// weighs given the same time (the same seed, so the noise is shared where
-// the choice is the same). The sweep-wide check (2, 8 and 30 s on three
-// scenes against every configuration of the tradeoff sweep) is
+// weighs given the time the choice had (the same seed, so the noise is
+// shared where the choice is the same). The sweep-wide check (2, 8 and 30 s
+// on three scenes against every configuration of the tradeoff sweep) is
 // tools/budget.sh (docs/budget.md).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -13,6 +15,7 @@
 
 #include "core/image.h"
 #include "core/metrics.h"
+#include "render/budget_model.h"
 #include "support/process.h"
 #include "../core/temp_dir.h"
 
@@ -22,6 +25,11 @@ namespace {
 using test::run_vsl;
 
 double relmse(const std::string& a, const std::string& ref) { return compare_images(read_exr(a), read_exr(ref)).relmse; }
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
 
 TEST(BudgetCli, EndsWithinItsBudgetNoWorseThanTheFixedChoices) {
   test::TempDir dir;
@@ -33,8 +41,7 @@ TEST(BudgetCli, EndsWithinItsBudgetNoWorseThanTheFixedChoices) {
     const std::string stats = dir / "b.json";
     const auto r = run_vsl(base + (dir / "b.exr") + " --budget 2 --stats " + stats);
     ASSERT_EQ(r.status, 0) << r.output;
-    std::ifstream in(stats);
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = read_json(stats);
     const double total = j["seconds"]["total"].get<double>();
     // The band: a run stops before a pass that would end past the budget,
     // so it loses at most about a pass; outputs are written after it.
@@ -43,18 +50,49 @@ TEST(BudgetCli, EndsWithinItsBudgetNoWorseThanTheFixedChoices) {
     const std::string chosen = j["budget"]["chosen"].get<std::string>();
     EXPECT_EQ(j["settings"]["method"].get<std::string>(), j["budget"]["method"].get<std::string>());
     const double e_budget = relmse(dir / "b.exr", dir / "ref.exr");
-    // The fixed choices, given the whole budget each.
-    ASSERT_EQ(run_vsl(base + (dir / "pt.exr") + " --method pt --spp 1000000 --time-limit 2").status, 0);
-    ASSERT_EQ(run_vsl(base + (dir / "vp.exr") + " --method vsl-progressive --spp 1000000 --time-limit 2").status, 0);
-    const double e_pt = relmse(dir / "pt.exr", dir / "ref.exr"), e_vp = relmse(dir / "vp.exr", dir / "ref.exr");
-    std::printf("%s, --budget 2: %s, %.2f s, relMSE %.5f; pt %.5f; vsl-progressive (defaults) %.5f\n", scene,
-                chosen.c_str(), total, e_budget, e_pt, e_vp);
-    // 2x: planning (context, calibrations, pilot; about 0.5 s of the 2 s
-    // under the validation layer) leaves the choice about 1.3x fewer passes
-    // than a fixed run, and two 32x32 hall renders' relMSE differ by up to
-    // 1.3x run to run (the fixed pt: 0.0165-0.0202). A wrong choice costs
-    // more: progressive on cornell-glossy is 3.9x pt's error.
-    EXPECT_LE(e_budget, 2.0 * std::min(e_pt, e_vp)) << scene << ": " << chosen;
+
+    // The fixed choices, each given the time the choice had: the budget less
+    // its planning, which a cold shader cache can make most of it. A fixed
+    // run that overruns it by more than a tenth is cut to one pass fewer
+    // (--spp counts a progressive run's passes, the same passes); one whose
+    // first pass overruns does not fit. The candidates the model says need
+    // over twice that time per pass are not run (the 40k-light one: 6 s).
+    const double t = T - j["budget"]["planning_seconds"].get<double>();
+    ASSERT_GT(t, 0.0);
+    const std::string tl = " --time-limit " + std::to_string(t) + " --stats " + (dir / "f.json");
+    std::string best = "none";
+    double e_best = std::numeric_limits<double>::infinity();
+    auto fixed = [&](const std::string& name, const std::string& flags) {
+      const std::string out = dir / "f.exr";
+      ASSERT_EQ(run_vsl(base + out + flags + " --spp 1000000" + tl).status, 0) << name;
+      nlohmann::json f = read_json(dir / "f.json");
+      const int passes = f[f.contains("progressive") ? "progressive" : "path_tracer"]["passes"].get<int>();
+      if (f["seconds"]["render"].get<double>() > 1.1 * t) {
+        if (passes == 1) return;
+        ASSERT_EQ(run_vsl(base + out + flags + " --spp " + std::to_string(passes - 1) + tl).status, 0) << name;
+      }
+      const double e = relmse(out, dir / "ref.exr");
+      std::printf("  fixed %s: relMSE %.5f\n", name.c_str(), e);
+      if (e < e_best) e_best = e, best = name;
+    };
+    fixed("pt", " --method pt");
+    const auto& cands = j["budget"]["candidates"];
+    for (std::size_t i = 0; i < std::size(budget_model::kVslPasses); ++i) {
+      const budget_model::VslPass& v = budget_model::kVslPasses[i];
+      ASSERT_LT(i + 1, cands.size());
+      if (cands[i + 1]["pass_seconds"].get<double>() > 2.0 * t) continue;
+      fixed(cands[i + 1]["name"].get<std::string>(), " --method vsl-progressive --lights " + std::to_string(v.lights) +
+                                                         " --rows " + std::to_string(v.rows) + " --cols " +
+                                                         std::to_string(v.cols));
+    }
+    std::printf("%s, --budget 2: %s, %.2f s (%.2f s after planning), relMSE %.5f; the best fixed: %s, %.5f\n", scene,
+                chosen.c_str(), total, t, e_budget, best.c_str(), e_best);
+    ASSERT_TRUE(std::isfinite(e_best)) << scene;
+    // 2x: two 32x32 hall renders' relMSE differ by up to 1.3x run to run
+    // (the fixed pt: 0.0165-0.0202), and the budget's own run stops before a
+    // pass that would overrun where a fixed one may end just past. A wrong
+    // choice costs more: progressive on cornell-glossy is 3.9x pt's error.
+    EXPECT_LE(e_budget, 2.0 * e_best) << scene << ": " << chosen << " against " << best;
   }
 }
 
