@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The --budget model and its check (docs/budget-model.md, docs/budget.md):
-# fits the model to the tradeoff sweep's CSVs (bash tools/tradeoff.sh first;
-# the printed constants belong in src/render/budget_model.h), then runs
+# times the model's pass configurations on the sweep's scenes at 128x128 and
+# 512x512 (build/vsl-budget-cost, cached in build/budget-cost/; delete a CSV
+# to remeasure; about 20 minutes in all), fits the model's cost to them and
+# its error to the tradeoff sweep's CSVs (bash tools/tradeoff.sh first; the
+# printed constants belong in src/render/budget_model.h), then runs
 # --budget 2, 8 and 30 s on the sweep's scenes against the sweep at those times.
 # VSL_BUDGET_RES=512: no fit; --budget 20 and 60 s on kitchen, hall and
 # tableau against the 512x512 sweep (VSL_TRADEOFF_RES=512 bash
@@ -22,5 +25,11 @@ if [ "$res" != 128 ]; then
   exit $status
 fi
 scenes=$(ls build/tradeoff/tradeoff-*.csv | sed 's|.*/tradeoff-||; s|\.csv$||')
-/usr/bin/python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --doc docs/budget-model.md
+for s in $scenes; do
+  for r in 128 512; do
+    [ -f "build/budget-cost/cost-$s-$r.csv" ] || build/vsl-budget-cost "$s" --res "$r" --out build/budget-cost
+  done
+done
+/usr/bin/python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --cost build/budget-cost/cost-*.csv \
+  --doc docs/budget-model.md
 /usr/bin/python3 tools/budget_eval.py --scenes "$(echo $scenes)" --out docs/budget.md

@@ -1,14 +1,19 @@
 #!/usr/bin/env python3
-"""Fits the --budget model (src/render/budget_model.h) to the tradeoff sweeps.
+"""Fits the --budget model (src/render/budget_model.h) to the sweeps.
 
-    python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv [--doc docs/budget-model.md]
+    python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv \
+        --cost build/budget-cost/cost-*.csv [--doc docs/budget-model.md]
 
-Cost of one VSL pass, in the machine's calibration samples:
-    seconds * 1e9 = gpu_ns * (G0 + Gc * pixels * cols + Gv * cols * triangles^0.3)
-                  + cpu_ns / threads * (C0 + Cl * lights + Cr * rows * lights)
-Gc is fixed from `vsl bench`'s column cases (it cannot be told apart from
-Gv at the sweep's one resolution); the rest is a non-negative least-squares
-fit to the plain VSL renders' median times. Error: the one-pass relMSE of
+Cost of one VSL pass, in the machine's calibration samples, fitted to the
+progressive passes of `vsl-budget-cost` (the model's own configurations,
+at two resolutions: at one, the per-(pixel, column) and per-column terms
+are nearly collinear):
+    seconds * 1e9 = gpu_ns * (G0 + Gc[config] * pixels * cols + (Gk + Gv * triangles^0.3) * cols)
+                  + cpu_ns / threads * (C0 + Cr * rows * lights)
+a non-negative least-squares fit to each (scene, resolution,
+configuration)'s median pass (the first, which builds what the Renderer
+keeps, left out), weighted by 1 / time so that small passes count as much
+as large ones. Error: the one-pass relMSE of
 each configuration (less the reference's own noise) is a V^b, V the
 scene's one-pass path-traced relMSE (which --budget's pilot measures; taken
 from the longest path-traced runs, relMSE n / (1 + n / 4096), since one
@@ -27,18 +32,22 @@ from collections import defaultdict
 
 import numpy as np
 
-GC = 17.5          # GPU samples per (pixel, column): keep in step with budget_model.h
 TRI_EXP = 0.3
 CONFIGS = [(1000, 300, 100), (2500, 300, 300), (10000, 300, 300), (40000, 300, 1000)]  # lights, rows, cols
 
 
 def nnls(a, b):
-    """Least squares with x >= 0, by dropping negative terms and refitting."""
+    """Least squares with x >= 0, by dropping negative terms and refitting.
+    The columns are scaled to unit norm first: they span nine orders of
+    magnitude, and lstsq's singular-value cutoff otherwise drops real terms."""
+    norm = np.linalg.norm(a, axis=0)
+    norm[norm == 0] = 1.0
+    a = a / norm
     active = list(range(a.shape[1]))
     while True:
         x = np.zeros(a.shape[1])
         sol, *_ = np.linalg.lstsq(a[:, active], b, rcond=None)
-        x[active] = sol
+        x[active] = sol / norm[active]
         neg = [i for i in active if x[i] < 0]
         if not neg:
             return x
@@ -53,6 +62,7 @@ def any_ref_noise(rows, scene):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("csv", nargs="+")
+    ap.add_argument("--cost", nargs="+", required=True, help="vsl-budget-cost's CSVs")
     ap.add_argument("--doc")
     args = ap.parse_args()
     rows = []
@@ -62,40 +72,43 @@ def main():
     if not rows or "gpu_calibration_ns" not in rows[0]:
         sys.exit("fit_budget: the CSVs lack calibration columns; rerun bash tools/tradeoff.sh")
 
-    # Cost: plain VSL renders, median time per (scene, lights, cols).
+    # Cost: the median pass of each (scene, resolution, configuration).
+    cost_rows = []
+    for p in args.cost:
+        with open(p, newline="") as f:
+            cost_rows.extend(csv.DictReader(f))
+    if not cost_rows:
+        sys.exit("fit_budget: no cost rows; run build/vsl-budget-cost (bash tools/budget.sh does)")
     groups = defaultdict(list)
-    for r in rows:
-        if r["method"] == "vsl" and float(r["vsl_samples"]) == 1.0:
-            groups[(r["scene"], int(r["lights"]), int(r["rows"]), int(r["cols"]))].append(r)
-    # Progressive passes: one Renderer keeps the BVH and the GPU scene, so a
-    # pass costs less than a one-shot render; the last measurement (most
-    # passes) over its passes, median over seeds.
-    passes = defaultdict(list)
-    for r in rows:
-        if r["method"] == "vsl-progressive":
-            passes[(r["scene"], int(r["lights"]), int(r["rows"]), int(r["cols"]))].append(r)
+    for r in cost_rows:
+        if int(r["pass"]) > 1:
+            groups[(r["scene"], int(r["pixels"]), int(r["lights"]), int(r["rows"]), int(r["cols"]))].append(r)
     feats, ys, keys = [], [], []
-    for one_shot, source in ((1.0, groups), (0.0, passes)):
-        for key, rs in sorted(source.items()):
-            r0 = rs[0]
-            g, c = float(r0["gpu_calibration_ns"]), float(r0["cpu_calibration_ns"]) / float(r0["threads"])
-            px, tri = float(r0["pixels"]), float(r0["triangles"])
-            lights, nrows, cols = key[1], key[2], key[3]
-            if one_shot:
-                t = statistics.median(float(x["seconds"]) for x in rs) * 1e9
-            else:
-                n = max(int(x["spp"]) for x in rs)
-                t = statistics.median(float(x["seconds"]) / n for x in rs if int(x["spp"]) == n) * 1e9
-            ys.append(t - g * GC * px * cols)
-            # The one-shot render's rebuild (BVH, GPU scene, targets): its own term, left out of the model.
-            feats.append([g, g * cols * tri ** TRI_EXP, c, c * lights, c * nrows * lights, one_shot * c * tri,
-                          one_shot * c])
-            keys.append((key, t, g, c, px, tri, one_shot))
+    for key, rs in sorted(groups.items()):
+        _, px, lights, nrows, cols = key
+        g = statistics.median(float(x["gpu_calibration_ns"]) for x in rs)
+        c = statistics.median(float(x["cpu_calibration_ns"]) for x in rs) / float(rs[0]["threads"])
+        tri = float(rs[0]["triangles"])
+        t = statistics.median(float(x["seconds"]) for x in rs) * 1e9
+        w = 1.0 / t
+        ys.append(t * w)
+        # One per-(pixel, column) cost per configuration: their lights'
+        # widths differ, and so do the culling and the balance heuristic's
+        # iterations (cornell-glossy at 512x512: 2.5k lights, 300 columns
+        # cost more than 10k, 300).
+        per_config = [g * px * cols * (key[2:] == cfg) for cfg in CONFIGS]
+        # No per-pixel term apart from these (it is collinear with them), and
+        # no per-light one apart from the per-(row, light): every
+        # configuration has 300 rows.
+        feats.append([w * f for f in [g] + per_config + [g * cols, g * cols * tri ** TRI_EXP, c, c * nrows * lights]])
+        keys.append((key, t, g, c, px, tri))
     x = nnls(np.array(feats), np.array(ys))
-    g0, gv, c0, cl, cr = x[:5]
+    g0, gk, gv, c0, cr = x[0], *x[1 + len(CONFIGS):]
+    gc = {cfg: x[1 + i] for i, cfg in enumerate(CONFIGS)}
 
     def predict(g, c, px, tri, lights, nrows, cols):
-        return 1e-9 * (g * (g0 + GC * px * cols + gv * cols * tri ** TRI_EXP) + c * (c0 + cl * lights + cr * nrows * lights))
+        return 1e-9 * (g * (g0 + gc[(lights, nrows, cols)] * px * cols + (gk + gv * tri ** TRI_EXP) * cols) +
+                       c * (c0 + cr * nrows * lights))
 
     # Error: one pass per configuration, and the pass exponent.
     one = defaultdict(dict)
@@ -168,38 +181,47 @@ def main():
 
     a_v, b = fit(v_pt, scenes)
     loo_v, per_v = held_out(v_pt)
-    table = [(c[0], c[1], c[2], a_v[c]) for c in CONFIGS]
+    table = [(c[0], c[1], c[2], a_v[c], gc[c]) for c in CONFIGS]
 
     print("inline constexpr VslPass kVslPasses[] = {")
-    for lights, nrows, cols, av in table:
-        print(f"    {{{lights}, {nrows}, {cols}, {av:.4g}}},")
+    for lights, nrows, cols, av, gcc in table:
+        print(f"    {{{lights}, {nrows}, {cols}, {av:.4g}, {gcc:.4g}}},")
     print("};")
     print(f"inline constexpr double kPassExponent = {k:.3f};")
     print(f"inline constexpr double kPtVarianceExponent = {b:.3f};")
     print(f"inline constexpr double kGpuFixed = {g0:.4g};")
+    print(f"inline constexpr double kGpuPerColumn = {gk:.4g};")
     print(f"inline constexpr double kGpuPerColumnView = {gv:.4g};")
     print(f"inline constexpr double kCpuFixed = {c0:.4g};")
-    print(f"inline constexpr double kCpuPerLight = {cl:.4g};")
     print(f"inline constexpr double kCpuPerRowLight = {cr:.4g};")
 
     if args.doc:
         lines = ["# The --budget model", "",
-                 "Fitted by `python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --doc docs/budget-model.md` "
-                 "(`bash tools/budget.sh`) to the sweeps of `bash tools/tradeoff.sh` (128x128); the constants are in "
+                 "Fitted by `python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --cost build/budget-cost/cost-*.csv "
+                 "--doc docs/budget-model.md` (`bash tools/budget.sh`): the cost to `build/vsl-budget-cost`'s passes, "
+                 "the error to the sweeps of `bash tools/tradeoff.sh` (128x128); the constants are in "
                  "`src/render/budget_model.h`.", "",
                  "## Cost of a VSL pass", "",
-                 f"GPU samples: {g0:.4g} per pass + {GC:g} per (pixel, column) + {gv:.4g} per column x triangles^{TRI_EXP}; "
-                 f"CPU samples per thread: {c0:.4g} per pass + {cl:.4g} per light + {cr:.4g} per (row, light). "
-                 f"Calibration on the sweep's machine: GPU {keys[0][2]:.3g} ns, CPU {keys[0][3] * float(rows[0]['threads']):.3g} ns "
-                 f"per sample ({rows[0]['threads']} threads).", "",
-                 "The fit also has one-shot renders' rebuild cost (a term per render and per triangle, "
-                 f"{x[6]:.4g} and {x[5]:.4g} CPU samples), which a progressive pass does not pay and the model leaves out.", "",
-                 "| scene | lights | rows | cols | render | measured (s) | predicted (s) | ratio |",
+                 f"GPU samples: {g0:.4g} per pass + "
+                 + " / ".join(f"{gc[cfg]:.4g}" for cfg in CONFIGS)
+                 + " per (pixel, column) for " + " / ".join(f"{cfg[0]} lights, {cfg[2]} columns" for cfg in CONFIGS)
+                 + f" (each configuration its own: their lights' widths, and so the culling and the balance heuristic's iterations, differ) + ({gk:.4g} + {gv:.4g} x triangles^{TRI_EXP}) per column; "
+                 f"CPU samples per thread: {c0:.4g} per pass + {cr:.4g} per (row, light). "
+                 "Fitted to the median progressive pass (the first left out) of each of the model's configurations, "
+                 "measured by `build/vsl-budget-cost SCENE --res N` at "
+                 + " and ".join(f"{int(math.isqrt(p))}x{int(math.isqrt(p))}" for p in sorted({k[0][1] for k in keys}))
+                 + f"; calibration on that machine: GPU {statistics.median(k[2] for k in keys):.3g} ns, "
+                 f"CPU {statistics.median(k[3] for k in keys) * float(cost_rows[0]['threads']):.3g} ns "
+                 f"per sample ({cost_rows[0]['threads']} threads), medians.", "",
+                 "| scene | pixels | lights | rows | cols | measured (s) | predicted (s) | predicted / measured |",
                  "|---|---|---|---|---|---|---|---|"]
-        for (key, t, g, c, px, tri, one_shot) in keys:
-            p = predict(g, c, px, tri, key[1], key[2], key[3]) + 1e-9 * one_shot * c * (x[6] + x[5] * tri)
-            kind = "one-shot" if one_shot else "progressive pass"
-            lines.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]} | {kind} | {t * 1e-9:.2f} | {p:.2f} | "
+        ratios = sorted(predict(g, c, px, tri, key[2], key[3], key[4]) / (t * 1e-9) for (key, t, g, c, px, tri) in keys)
+        lines[-2:-2] = [f"Predicted over measured: {ratios[0]:.2f} to {ratios[-1]:.2f}, median "
+                        f"{statistics.median(ratios):.2f}; the scene's own shading cost is not in the model (the hall's "
+                        "passes cost up to 3x its prediction).", ""]
+        for (key, t, g, c, px, tri) in keys:
+            p = predict(g, c, px, tri, key[2], key[3], key[4])
+            lines.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]} | {key[4]} | {t * 1e-9:.2f} | {p:.2f} | "
                          f"{p / (t * 1e-9):.2f} |")
         lines += ["", "## Error", "",
                   f"Running mean of progressive passes: relMSE ~ passes^{k:.3f} (mean of {len(slopes)} fitted slopes, "
@@ -208,7 +230,7 @@ def main():
                   f"relMSE on the scene, from its longest runs ("
                   + ", ".join(f"{s_} {v_pt[s_]:.3g}" for s_ in scenes) + "; --budget's pilot estimates it).", "",
                   "| lights | rows | cols | a | one-pass relMSE measured / predicted, per scene |", "|---|---|---|---|---|"]
-        for lights, nrows, cols, a in table:
+        for lights, nrows, cols, a, _ in table:
             ps = ", ".join(f"{s_} {one_pass((lights, nrows, cols), s_):.4f} / {a * v_pt[s_] ** b:.4f}" for s_ in scenes)
             lines.append(f"| {lights} | {nrows} | {cols} | {a:.4g} | {ps} |")
         lines += ["", "Held out: each scene's one-pass relMSE predicted by the same fit to the other scenes, as the "

@@ -26,9 +26,9 @@ constexpr int kUnbounded = 1 << 20;  // passes: the time limit stops the run
 double vsl_pass_seconds(const budget_model::VslPass& v, double pixels, double triangles, double threads, double gpu_ns,
                         double cpu_ns) {
   using namespace budget_model;
-  const double gpu = kGpuFixed + kGpuPerPixelColumn * pixels * v.cols +
-                     kGpuPerColumnView * v.cols * std::pow(std::max(triangles, 1.0), kTriangleExponent);
-  const double cpu = kCpuFixed + kCpuPerLight * double(v.lights) + kCpuPerRowLight * double(v.rows) * double(v.lights);
+  const double gpu = kGpuFixed + v.gpu_per_pixel_column * pixels * v.cols +
+                     (kGpuPerColumn + kGpuPerColumnView * std::pow(std::max(triangles, 1.0), kTriangleExponent)) * v.cols;
+  const double cpu = kCpuFixed + kCpuPerRowLight * double(v.rows) * double(v.lights);
   return 1e-9 * (gpu_ns * gpu + cpu_ns * cpu / threads);
 }
 

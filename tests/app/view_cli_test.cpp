@@ -95,10 +95,11 @@ TEST(ViewCli, BudgetChoosesAndStopsRefining) {
   ASSERT_TRUE(have_xvfb());
   test::TempDir dir;
   // Frames outlast the budget whatever the choice: a path-traced frame here
-  // takes about 1.7 ms, so half a second holds some 190 of the 300 (at 1 s
-  // the model chose 490 passes and the frames ran out first); a VSL pass
-  // takes a fraction of a second.
-  auto v = run_view("cornell-glossy --res 64x48 --budget 0.5 --frames 300 --quiet --stats " + (dir / "view.json"));
+  // takes about 12 ms, so the second left after planning (0.4 to 0.6 s: at a
+  // 0.5 s budget a slow machine refused it) holds some 55 to 130 of the 300;
+  // a VSL pass takes a fraction of a second. (At 64x48 a frame takes 2 ms,
+  // and the frames needed to outlast the budget took over a minute.)
+  auto v = run_view("cornell-glossy --res 128x96 --budget 1.5 --frames 300 --quiet --stats " + (dir / "view.json"));
   ASSERT_EQ(v.status, 0) << v.output;
   std::ifstream in(dir / "view.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -111,7 +112,7 @@ TEST(ViewCli, BudgetChoosesAndStopsRefining) {
   const auto& conv = j["convergence"];
   ASSERT_EQ(int(conv.size()), batches);
   if (batches > 1) {
-    EXPECT_LE(conv[batches - 2]["seconds"].get<double>(), 0.5);
+    EXPECT_LE(conv[batches - 2]["seconds"].get<double>(), 1.5);
   }
 }
 

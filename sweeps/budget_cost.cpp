@@ -1,0 +1,96 @@
+// What a --budget VSL pass costs (issue 15): each of the budget model's pass
+// configurations (render/budget_model.h) rendered as progressive passes on
+// one scene at one resolution, timed pass by pass, with the machine's GPU
+// and CPU calibration measured beside each. tools/fit_budget.py fits the
+// model's cost terms to these at two resolutions, which sets the per-pixel
+// column cost apart from the per-column one (at one resolution they are
+// nearly collinear). No reference and no error: time only.
+//
+//   vsl-budget-cost SCENE [--res N] [--passes P] [--out DIR]
+// writes DIR/cost-SCENE-N.csv, one row per pass; the first pass of each
+// configuration also builds what the Renderer keeps (fit_budget.py drops it).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/cpu_calibration.h"
+#include "core/error.h"
+#include "gpu/calibration.h"
+#include "gpu/context.h"
+#include "render/budget_model.h"
+#include "render/renderer.h"
+#include "scene/builtin.h"
+
+using namespace vsl;
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+  try {
+    std::string scene_name = "cornell-glossy", out_dir = "budget-cost";
+    int res = 128, passes = 3;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto next = [&]() -> std::string {
+        if (i + 1 >= argc) fail(a, ": missing value");
+        return argv[++i];
+      };
+      if (a == "--res") res = std::atoi(next().c_str());
+      else if (a == "--passes") passes = std::atoi(next().c_str());
+      else if (a == "--out") out_dir = next();
+      else if (a[0] != '-') scene_name = a;
+      else fail("unknown option '", a, "'");
+    }
+    if (res < 8 || res > 4096) fail("--res ", res, ": expected 8 to 4096");
+    if (passes < 2 || passes > 100) fail("--passes ", passes, ": expected 2 to 100 (the first is dropped)");
+    fs::create_directories(out_dir);
+    const Scene scene = load_scene(scene_name);
+    const std::string stem = fs::path(scene_name).stem().string();
+    ContextOptions co;
+    co.quiet = true;
+    Context ctx(co);
+    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+
+    std::string csv = "scene,lights,rows,cols,pixels,triangles,pass,seconds,gpu_calibration_ns,cpu_calibration_ns,"
+                      "threads,device\n";
+    for (const budget_model::VslPass& v : budget_model::kVslPasses) {
+      // The units beside each configuration: the machine's speed drifts.
+      const double gpu_ns = calibrate(ctx).ns_per_sample;
+      const double cpu_ns = run_cpu_calibration().ns_per_sample;
+      RenderSettings rs;  // what --budget keeps of the defaults
+      rs.width = rs.height = res;
+      rs.quiet = true;
+      rs.method = Method::VslProgressive;
+      rs.lights = v.lights, rs.rows = v.rows, rs.cols = v.cols;
+      rs.spp = passes;
+      Renderer renderer(&ctx, scene);
+      using Clock = std::chrono::steady_clock;
+      auto last = Clock::now();
+      RenderHooks hooks;
+      hooks.on_progress = [&](int n, int) {
+        const auto now = Clock::now();
+        const double s = std::chrono::duration<double>(now - last).count();
+        last = now;
+        std::fprintf(stderr, "%s %dx%d: %llu lights, %d rows, %d cols, pass %d: %.3f s\n", stem.c_str(), res, res,
+                     static_cast<unsigned long long>(v.lights), v.rows, v.cols, n, s);
+        csv += cat(stem, ",", v.lights, ",", v.rows, ",", v.cols, ",", res * res, ",", scene.triangle_count(), ",", n,
+                   ",", s, ",", gpu_ns, ",", cpu_ns, ",", threads, ",\"", ctx.device_name(), "\"\n");
+      };
+      renderer.render(rs, hooks);
+    }
+    const std::string csv_path = cat(out_dir, "/cost-", stem, "-", res, ".csv");
+    AtomicFile f(csv_path);
+    f.write(csv.data(), csv.size());
+    f.commit();
+    std::printf("wrote %s\n", csv_path.c_str());
+    return 0;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "vsl-budget-cost: error: %s\n", e.what());
+    return 1;
+  }
+}
