@@ -127,10 +127,10 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   if (left <= 0.0)
     fail("--budget ", seconds, ": planning alone took ", plan.pilot_seconds, " s; give more time");
 
-  // margin: what a pass is planned to take, in predicted passes. A VSL
-  // pass measured up to 1 / 0.77 = 1.3x its prediction (docs/budget-model.md);
-  // planned at its prediction, a choice of two passes ran one and lost to
-  // a single pass of four times the lights.
+  // margin: what a pass is planned to take, in predicted passes. VSL
+  // passes measure 0.6x to 3.2x their prediction, median 1.1x (the hall the
+  // most: docs/budget-model.md); planned at its prediction, a choice of two
+  // passes ran one and lost to a single pass of four times the lights.
   auto add = [&](std::string name, RenderSettings s, double pass_seconds, double relmse_one_pass, double exponent,
                  double margin) {
     BudgetCandidate c;
