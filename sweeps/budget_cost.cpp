@@ -26,6 +26,7 @@
 #include "render/budget_model.h"
 #include "render/renderer.h"
 #include "scene/builtin.h"
+#include "sweep_args.h"
 
 using namespace vsl;
 namespace fs = std::filesystem;
@@ -34,20 +35,14 @@ int main(int argc, char** argv) {
   try {
     std::string scene_name = "cornell-glossy", out_dir = "budget-cost";
     int res = 128, passes = 3;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto next = [&]() -> std::string {
-        if (i + 1 >= argc) fail(a, ": missing value");
-        return argv[++i];
-      };
-      if (a == "--res") res = std::atoi(next().c_str());
-      else if (a == "--passes") passes = std::atoi(next().c_str());
-      else if (a == "--out") out_dir = next();
-      else if (a[0] != '-') scene_name = a;
-      else fail("unknown option '", a, "'");
+    for (sweep::Args args(argc, argv); args.next();) {
+      const std::string& a = args.arg();
+      if (a == "--res") res = int(args.integer(8, 4096));
+      else if (a == "--passes") passes = int(args.integer(2, 100));  // the first is dropped
+      else if (a == "--out") out_dir = args.value();
+      else if (args.positional()) scene_name = a;
+      else args.unknown();
     }
-    if (res < 8 || res > 4096) fail("--res ", res, ": expected 8 to 4096");
-    if (passes < 2 || passes > 100) fail("--passes ", passes, ": expected 2 to 100 (the first is dropped)");
     fs::create_directories(out_dir);
     const Scene scene = load_scene(scene_name);
     const std::string stem = fs::path(scene_name).stem().string();
@@ -84,9 +79,7 @@ int main(int argc, char** argv) {
       renderer.render(rs, hooks);
     }
     const std::string csv_path = cat(out_dir, "/cost-", stem, "-", res, ".csv");
-    AtomicFile f(csv_path);
-    f.write(csv.data(), csv.size());
-    f.commit();
+    write_text_file(csv_path, csv);  // atomically
     std::printf("wrote %s\n", csv_path.c_str());
     return 0;
   } catch (const Error& e) {

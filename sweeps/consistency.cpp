@@ -29,6 +29,7 @@
 #include "scene/builtin.h"
 #include "scene/camera.h"
 #include "vsl_version.h"
+#include "sweep_args.h"
 
 using namespace vsl;
 namespace fs = std::filesystem;
@@ -96,21 +97,16 @@ int main(int argc, char** argv) {
     int res = 128, ref_spp = 4096;
     std::uint64_t lights = 10000;
     float exposure = 0.0f;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto next = [&]() -> std::string {
-        if (i + 1 >= argc) fail(a, ": missing value");
-        return argv[++i];
-      };
-      if (a == "--res") res = std::atoi(next().c_str());
-      else if (a == "--ref-spp") ref_spp = std::atoi(next().c_str());
-      else if (a == "--lights") lights = std::uint64_t(std::atoll(next().c_str()));
-      else if (a == "--out") out_dir = next();
-      else if (a == "--exposure") exposure = float(std::atof(next().c_str()));
-      else if (!a.empty() && a[0] != '-') scene_name = a;
-      else fail("unknown option '", a, "'");
+    for (sweep::Args args(argc, argv); args.next();) {
+      const std::string& a = args.arg();
+      if (a == "--res") res = int(args.integer(8, 8192));
+      else if (a == "--ref-spp") ref_spp = int(args.integer(1, 1 << 24));
+      else if (a == "--lights") lights = std::uint64_t(args.integer(1, 100000000));
+      else if (a == "--out") out_dir = args.value();
+      else if (a == "--exposure") exposure = float(args.real(-30.0, 30.0));
+      else if (args.positional()) scene_name = a;
+      else args.unknown();
     }
-    if (res < 8 || ref_spp < 1 || lights < 1) fail("--res, --ref-spp and --lights must be positive");
     fs::create_directories(out_dir);
     const Scene scene = load_scene(scene_name);
     const RayScene rays(scene);
@@ -178,9 +174,7 @@ int main(int argc, char** argv) {
       report(r.method, r.cols ? cat("MRCS 300 rows, ", r.cols, " columns") : std::string("brute force"), img, since(t));
     }
     const std::string csv_path = cat(out_dir, "/consistency-", stem, ".csv");
-    AtomicFile f(csv_path);
-    f.write(csv.data(), csv.size());
-    f.commit();
+    write_text_file(csv_path, csv);  // atomically
     std::printf("wrote %s\n", csv_path.c_str());
     return 0;
   } catch (const Error& e) {

@@ -29,6 +29,7 @@
 #include "scene/camera.h"
 #include "scene/builtin.h"
 #include "shared/vsl.h"
+#include "sweep_args.h"
 
 using namespace vsl;
 
@@ -77,20 +78,15 @@ int main(int argc, char** argv) {
   try {
     std::string scene_name = "cornell-glossy", csv = "radius_sweep.csv";
     int n = 10000, points = 256, ref_sets = 24;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto next = [&]() -> std::string {
-        if (i + 1 >= argc) fail(a, ": missing value");
-        return argv[++i];
-      };
-      if (a == "--lights") n = std::atoi(next().c_str());
-      else if (a == "--points") points = std::atoi(next().c_str());
-      else if (a == "--ref-sets") ref_sets = std::atoi(next().c_str());
-      else if (a == "--csv") csv = next();
-      else if (a[0] != '-') scene_name = a;
-      else fail("unknown option '", a, "'");
+    for (sweep::Args args(argc, argv); args.next();) {
+      const std::string& a = args.arg();
+      if (a == "--lights") n = int(args.integer(1, 100000000));
+      else if (a == "--points") points = int(args.integer(1, 100000000));
+      else if (a == "--ref-sets") ref_sets = int(args.integer(1, 100000));
+      else if (a == "--csv") csv = args.value();
+      else if (args.positional()) scene_name = a;
+      else args.unknown();
     }
-    if (n < 1 || points < 1 || ref_sets < 1) fail("counts must be positive");
     const Scene scene = load_scene(scene_name);
     const RayScene rays(scene);
     const float mag = std::max(glm::length(scene.bounds.lo), glm::length(scene.bounds.hi));

@@ -21,6 +21,7 @@
 #include "gpu/context.h"
 #include "render/many_light.h"
 #include "scene/builtin.h"
+#include "sweep_args.h"
 
 using namespace vsl;
 
@@ -64,19 +65,14 @@ int main(int argc, char** argv) {
     std::string scene_name = "cornell-glossy";
     int res = 128, seeds = 2;
     std::uint64_t ref_lights = 20000;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto next = [&]() -> std::string {
-        if (i + 1 >= argc) fail(a, ": missing value");
-        return argv[++i];
-      };
-      if (a == "--res") res = std::atoi(next().c_str());
-      else if (a == "--ref-lights") ref_lights = std::uint64_t(std::atoll(next().c_str()));
-      else if (a == "--seeds") seeds = std::atoi(next().c_str());
-      else if (a[0] != '-') scene_name = a;
-      else fail("unknown option '", a, "'");
+    for (sweep::Args args(argc, argv); args.next();) {
+      const std::string& a = args.arg();
+      if (a == "--res") res = int(args.integer(8, 8192));
+      else if (a == "--ref-lights") ref_lights = std::uint64_t(args.integer(1, 100000000));
+      else if (a == "--seeds") seeds = int(args.integer(1, 1000));
+      else if (args.positional()) scene_name = a;
+      else args.unknown();
     }
-    if (res < 8 || seeds < 1 || ref_lights < 1) fail("bad sizes");
     const Scene scene = load_scene(scene_name);
     ContextOptions co;
     co.quiet = true;

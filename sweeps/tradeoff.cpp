@@ -37,6 +37,7 @@
 #include "render/progressive.h"
 #include "render/renderer.h"
 #include "scene/builtin.h"
+#include "sweep_args.h"
 
 using namespace vsl;
 namespace fs = std::filesystem;
@@ -99,25 +100,20 @@ int main(int argc, char** argv) {
     std::string scene_name = "cornell-glossy", out_dir = "tradeoff";
     int res = 128, ref_spp = 8192, seeds = 3;
     bool lean = false, ref_only = false;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto next = [&]() -> std::string {
-        if (i + 1 >= argc) fail(a, ": missing value");
-        return argv[++i];
-      };
-      if (a == "--res") res = std::atoi(next().c_str());
-      else if (a == "--ref-spp") ref_spp = std::atoi(next().c_str());
-      else if (a == "--out") out_dir = next();
-      else if (a == "--seeds") seeds = std::atoi(next().c_str());
+    for (sweep::Args args(argc, argv); args.next();) {
+      const std::string& a = args.arg();
+      if (a == "--res") res = int(args.integer(8, 8192));
+      else if (a == "--ref-spp") ref_spp = int(args.integer(1, 1 << 24));
+      else if (a == "--out") out_dir = args.value();
+      else if (a == "--seeds") seeds = int(args.integer(1, 1000));
       else if (a == "--set") {
-        const std::string v = next();
+        const std::string v = args.value();
         if (v != "lean" && v != "full") fail("--set: '", v, "' is not lean or full");
         lean = v == "lean";
       } else if (a == "--ref-only") ref_only = true;
-      else if (a[0] != '-') scene_name = a;
-      else fail("unknown option '", a, "'");
+      else if (args.positional()) scene_name = a;
+      else args.unknown();
     }
-    if (res < 8 || ref_spp < 1 || seeds < 1) fail("bad sizes");
     fs::create_directories(out_dir);
     const Scene scene = load_scene(scene_name);
     const std::string stem = fs::path(scene_name).stem().string();
@@ -297,9 +293,7 @@ int main(int argc, char** argv) {
                  cpu_ns, ",", std::thread::hardware_concurrency(), ",\"", ctx.device_name(), "\",",
                  ref_noise >= 0 ? cat(ref_noise) : std::string(), "\n");
     const std::string csv_path = cat(out_dir, "/tradeoff-", stem, ".csv");
-    AtomicFile f(csv_path);
-    f.write(csv.data(), csv.size());
-    f.commit();
+    write_text_file(csv_path, csv);  // atomically
     std::printf("wrote %s\n", csv_path.c_str());
     return 0;
   } catch (const Error& e) {
