@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,11 +26,18 @@ inline RunResult run_vsl(const std::string& args, const std::string& env = "") {
 
 // `vsl view ...` on a virtual X display. xvfb-run -a takes the first free
 // display from -n on; starting each test process elsewhere keeps parallel
-// tests from racing for the same one.
+// tests from racing for the same one. The X authority file lives in our own
+// temporary directory (-f): xvfb-run's own one failed to clean up once in CI
+// and then exited 5 in place of the command's status.
 inline RunResult run_view(const std::string& args, const std::string& env = "") {
+  std::string dir = "/tmp/vsl-xauth-XXXXXX";
+  if (const char* t = std::getenv("TMPDIR"); t && *t) dir = std::string(t) + "/vsl-xauth-XXXXXX";
+  if (!::mkdtemp(dir.data())) return {};
   const std::string first = std::to_string(100 + ::getpid() % 800);
-  return run_command(env + (env.empty() ? "" : " ") + "xvfb-run -a -n " + first + " -s '-screen 0 1024x768x24' '" +
-                     VSL_BINARY "' view " + args + " 2>&1");
+  RunResult r = run_command(env + (env.empty() ? "" : " ") + "xvfb-run -a -n " + first + " -f '" + dir +
+                            "/Xauthority' -s '-screen 0 1024x768x24' '" VSL_BINARY "' view " + args + " 2>&1");
+  run_command("rm -rf '" + dir + "'");
+  return r;
 }
 
 inline RunResult run_command(const std::string& cmd) {
