@@ -71,6 +71,7 @@ def main():
     ap.add_argument("--budgets", default="2 8 30")
     ap.add_argument("--sweeps", default="build/tradeoff")
     ap.add_argument("--res", type=int, default=128)
+    ap.add_argument("--seeds", default="1", help="each run once per --seed (the sweep's seeds are 1, 2, 3)")
     ap.add_argument("--out", default="docs/budget.md")
     ap.add_argument("--csv", help="also write the runs in the sweep's CSV form (method 'budget'), for the plots")
     args = ap.parse_args()
@@ -80,9 +81,10 @@ def main():
              f"(`{args.sweeps}/`, `bash tools/tradeoff.sh`; less the reference's own noise where the sweep measured it), "
              "and the best fixed configuration of that sweep at T "
              "(see tools/budget_eval.py). The model is in docs/budget-model.md.", "",
-             "| scene | T (s) | choice | predicted relMSE (best other) | passes | time (s) | time / T | relMSE | "
+             "| scene | T (s) | seed | choice | predicted relMSE (best other) | passes | time (s) | time / T | relMSE | "
              "best fixed at T | its relMSE | ratio | within noise |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    ratios, fractions, hits = [], [], 0
     ok = True
     runs = []  # the sweep CSV's columns that plot_tradeoff.py reads
     with tempfile.TemporaryDirectory() as tmp:
@@ -90,11 +92,11 @@ def main():
             csv_path = os.path.join(args.sweeps, f"tradeoff-{scene}.csv")
             pts, noise = sweep(csv_path), noise_of(csv_path)
             ref = os.path.join(args.sweeps, f"reference-{scene}-{args.res}-4096.exr")
-            for T in [float(x) for x in args.budgets.split()]:
+            for T, seed in [(float(x), int(sd)) for x in args.budgets.split() for sd in args.seeds.split()]:
                 exr, js, cj = (os.path.join(tmp, n) for n in ("b.exr", "b.json", "c.json"))
                 t0 = time.monotonic()
                 subprocess.run(["build/vsl", "render", scene, "--budget", str(T), "--res", f"{args.res}x{args.res}",
-                                "--pixel-centres", "--quiet", "-o", exr, "--stats", js], check=True)
+                                "--pixel-centres", "--seed", str(seed), "--quiet", "-o", exr, "--stats", js], check=True)
                 wall = time.monotonic() - t0
                 subprocess.run(["build/vsl", "compare", exr, ref, "--json", cj], check=True, stdout=subprocess.DEVNULL)
                 metrics = json.load(open(cj))
@@ -113,13 +115,22 @@ def main():
                 pred = next(c["relmse"] for c in cands if c["name"] == st["budget"]["chosen"])
                 other = min((c["relmse"] for c in cands if c["name"] != st["budget"]["chosen"] and c["relmse"] is not None),
                             default=float("inf"))
-                lines.append(f"| {scene} | {T:g} | {st['budget']['chosen']} | {pred:.3g} ({other:.3g}) | {passes} | {wall:.2f} | {wall / T:.2f} | "
+                ratios.append(e / best[1])
+                fractions.append(wall / T)
+                hits += within
+                lines.append(f"| {scene} | {T:g} | {seed} | {st['budget']['chosen']} | {pred:.3g} ({other:.3g}) | {passes} | {wall:.2f} | {wall / T:.2f} | "
                              f"{e:.5f} | {best[0]} | {best[1]:.5f} | {e / best[1]:.2f} | {'yes' if within else 'no'} |")
                 print(lines[-1], flush=True)
                 runs.append({"scene": scene, "method": "budget", "label": f"--budget {T:g}: {st['budget']['chosen']}",
                              "seconds": wall, "relmse": metrics["relmse"],
                              "luminance_ratio": metrics["luminance_ratio"], "device": st.get("device", ""),
                              "reference_relmse": noise if noise > 0 else ""})
+    if ratios:
+        lines += ["", f"{hits} of {len(ratios)} runs within the sweep's noise of its best; relMSE over the best's: "
+                  f"geometric mean {math.exp(statistics.fmean(math.log(max(r, 1e-12)) for r in ratios)):.2f}x, median "
+                  f"{statistics.median(ratios):.2f}x, worst {max(ratios):.2f}x; time / T {min(fractions):.2f} to "
+                  f"{max(fractions):.2f}."]
+        print(lines[-1])
     with open(args.out + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(args.out + ".tmp", args.out)

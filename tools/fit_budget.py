@@ -33,7 +33,7 @@ from collections import defaultdict
 import numpy as np
 
 TRI_EXP = 0.3
-CONFIGS = [(1000, 300, 100), (2500, 300, 300), (10000, 300, 300), (40000, 300, 1000)]  # lights, rows, cols
+CONFIGS = [(1000, 300, 100), (2500, 300, 300), (10000, 300, 300), (10000, 300, 1000), (40000, 300, 1000)]  # lights, rows, cols
 
 
 def nnls(a, b):
@@ -216,9 +216,11 @@ def main():
                  "| scene | pixels | lights | rows | cols | measured (s) | predicted (s) | predicted / measured |",
                  "|---|---|---|---|---|---|---|---|"]
         ratios = sorted(predict(g, c, px, tri, key[2], key[3], key[4]) / (t * 1e-9) for (key, t, g, c, px, tri) in keys)
+        under = min(((predict(g, c, px, tri, key[2], key[3], key[4]) / (t * 1e-9), key[0])
+                     for (key, t, g, c, px, tri) in keys))
         lines[-2:-2] = [f"Predicted over measured: {ratios[0]:.2f} to {ratios[-1]:.2f}, median "
-                        f"{statistics.median(ratios):.2f}; the scene's own shading cost is not in the model (the hall's "
-                        "passes cost up to 3x its prediction).", ""]
+                        f"{statistics.median(ratios):.2f}; the scene's own shading cost is not in the model (the "
+                        f"{under[1]}'s passes cost up to {1 / under[0]:.1f}x its prediction).", ""]
         for (key, t, g, c, px, tri) in keys:
             p = predict(g, c, px, tri, key[2], key[3], key[4])
             lines.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]} | {key[4]} | {t * 1e-9:.2f} | {p:.2f} | "
