@@ -6,7 +6,8 @@
 # its error to the tradeoff sweep's CSVs (bash tools/tradeoff.sh first; the
 # printed constants belong in src/render/budget_model.h), then runs
 # --budget 2, 8 and 30 s on the sweep's scenes, with each of the sweep's three
-# seeds, against the sweep at those times.
+# seeds, against the sweep at those times, and redraws the sweep's plots
+# (docs/images/tradeoff-*.png, docs/tradeoff.md) with those runs on them.
 # VSL_BUDGET_RES=512: no fit; --budget 20 and 60 s on kitchen, hall and
 # tableau against the 512x512 sweep (VSL_TRADEOFF_RES=512 bash
 # tools/tradeoff.sh first), into docs/budget-512.md, and the sweep's plots
@@ -33,4 +34,10 @@ for s in $scenes; do
 done
 /usr/bin/python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --cost build/budget-cost/cost-*.csv \
   --doc docs/budget-model.md
-/usr/bin/python3 tools/budget_eval.py --scenes "$(echo $scenes)" --seeds "1 2 3" --out docs/budget.md
+status=0
+/usr/bin/python3 tools/budget_eval.py --scenes "$(echo $scenes)" --seeds "1 2 3" --out docs/budget.md \
+  --csv build/tradeoff/budget-runs.csv || status=$?
+# The sweep's plots and tables again, with the budget's runs on them.
+/usr/bin/python3 tools/plot_tradeoff.py build/tradeoff/tradeoff-*.csv build/tradeoff/budget-runs.csv \
+  --out docs/images --table docs/tradeoff.md
+exit $status

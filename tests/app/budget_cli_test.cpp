@@ -1,9 +1,9 @@
 // vsl render --budget: the run ends within a band of its budget, prints and
 // records its choice, and its error is no worse than the fixed choices it
 // weighs given the time the choice had (the same seed, so the noise is
-// shared where the choice is the same). The sweep-wide check (2, 8 and 30 s
-// on three scenes against every configuration of the tradeoff sweep) is
-// tools/budget.sh (docs/budget.md).
+// shared where the choice is the same); at 8 and 30 s, the band alone. The
+// sweep-wide check (2, 8 and 30 s on six scenes against every configuration
+// of the tradeoff sweep) is tools/budget.sh (docs/budget.md).
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -94,6 +94,28 @@ TEST(BudgetCli, EndsWithinItsBudgetNoWorseThanTheFixedChoices) {
     // choice costs more: progressive on cornell-glossy is 3.9x pt's error.
     EXPECT_LE(e_budget, 2.0 * e_best) << scene << ": " << chosen << " against " << best;
   }
+}
+
+// The longer budgets (2 s is above): whichever method each run
+// chooses, it ends between 0.5 and 1.1 times its budget and writes a finite
+// image. At 64x64 the choices differ (here: one pass of 10k-light VSL at
+// 8 s, the path tracer at 30 s); at 32x32 every one was the path tracer.
+// Against the sweep's configurations: tools/budget.sh.
+TEST(BudgetCli, LongerBudgetsEndWithinTheirBand) {
+  test::TempDir dir;
+  for (const char* scene : {"hall", "tableau"})
+    for (int T : {8, 30}) {
+      const std::string stats = dir / "b.json";
+      const auto r = run_vsl(std::string("render ") + scene + " --res 64x64 --quiet -o " + (dir / "b.exr") +
+                             " --budget " + std::to_string(T) + " --stats " + stats);
+      ASSERT_EQ(r.status, 0) << r.output;
+      const nlohmann::json j = read_json(stats);
+      const double total = j["seconds"]["total"].get<double>();
+      std::printf("%s, --budget %d: %s, %.2f s\n", scene, T, j["budget"]["chosen"].get<std::string>().c_str(), total);
+      EXPECT_LE(total, 1.1 * T) << scene;
+      EXPECT_GE(total, 0.5 * T) << scene;
+      EXPECT_EQ(read_exr(dir / "b.exr").count_nonfinite(), 0u) << scene;
+    }
 }
 
 TEST(BudgetCli, RefusesTheSettingsItChooses) {
