@@ -2,7 +2,7 @@
 # The --budget model and its check (docs/budget-model.md, docs/budget.md):
 # times the model's pass configurations on the sweep's scenes at 128x128 and
 # 512x512 (build/vsl-budget-cost, cached in build/budget-cost/; delete a CSV
-# to remeasure; about 20 minutes in all), fits the model's cost to them and
+# to remeasure; about 22 minutes in all), fits the model's cost to them and
 # its error to the tradeoff sweep's CSVs (bash tools/tradeoff.sh first; the
 # printed constants belong in src/render/budget_model.h), then runs
 # --budget 2, 8 and 30 s on the sweep's scenes, with each of the sweep's three
