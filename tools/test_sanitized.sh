@@ -2,10 +2,10 @@
 # Builds the suite with AddressSanitizer and UBSan (build-asan/) and runs it:
 # every test but the estimator-agreement suite (Agreement.*: Monte Carlo
 # runs that the main build has checked, 4x slower here, on code the other
-# tests also drive) and --budget's timing tests (its equal-time comparison
-# and the viewer's 1 s budget: the sanitizers slow the host code 3x and
-# lavapipe not at all, so planning may outlast the budget and the model's
-# choice means nothing here; the main build runs them), under core
+# tests also drive) and --budget's timing tests (its equal-time comparison,
+# its 8 and 30 s bands and the viewer's budget: the sanitizers slow the host
+# code 3x and lavapipe not at all, so planning may outlast the budget and
+# the model's choice means nothing here; the main build runs them), under core
 # validation (the main run covers synchronization validation). Undefined
 # behaviour aborts. Leak checking is off: Mesa's LLVM and the loader keep
 # allocations alive past exit by design; use-after-free, overflows and UB
@@ -25,6 +25,6 @@ echo "sanitized build: $(( $(date +%s) - start )) s"
 
 start=$(date +%s)
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -E 'Agreement\.|BudgetCli\.EndsWithin|ViewCli\.Budget'
+  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -E 'Agreement\.|BudgetCli\.EndsWithin|BudgetCli\.Longer|ViewCli\.Budget'
 
 echo "sanitized test suite: $(( $(date +%s) - start )) s"
