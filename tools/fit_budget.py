@@ -215,9 +215,10 @@ def main():
                  f"per sample ({cost_rows[0]['threads']} threads), medians.", "",
                  "| scene | pixels | lights | rows | cols | measured (s) | predicted (s) | predicted / measured |",
                  "|---|---|---|---|---|---|---|---|"]
-        ratios = sorted(predict(g, c, px, tri, key[2], key[3], key[4]) / (t * 1e-9) for (key, t, g, c, px, tri) in keys)
-        under = min(((predict(g, c, px, tri, key[2], key[3], key[4]) / (t * 1e-9), key[0])
-                     for (key, t, g, c, px, tri) in keys))
+        by_scene = [(predict(g, c, px, tri, key[2], key[3], key[4]) / (t * 1e-9), key[0])
+                    for (key, t, g, c, px, tri) in keys]
+        ratios = sorted(r for r, _ in by_scene)
+        under = min(by_scene)
         lines[-2:-2] = [f"Predicted over measured: {ratios[0]:.2f} to {ratios[-1]:.2f}, median "
                         f"{statistics.median(ratios):.2f}; the scene's own shading cost is not in the model (the "
                         f"{under[1]}'s passes cost up to {1 / under[0]:.1f}x its prediction).", ""]

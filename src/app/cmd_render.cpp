@@ -244,6 +244,9 @@ int cmd_render(const Options& o) {
                      {"method", method_name(rs.method)},
                      {"candidates", cands},
                      {"planning_seconds", plan->pilot_seconds},
+                     {"planning", {{"calibrations", plan->calibration_seconds},
+                                   {"pt_pilot", plan->pt_pilot_seconds},
+                                   {"vsl_warmup", plan->warmup_seconds}}},
                      {"pt_pass_variance", plan->pt_pass_variance},
                      {"gpu_calibration_ns", plan->gpu_calibration_ns},
                      {"cpu_calibration_ns", plan->cpu_calibration_ns}};

@@ -88,6 +88,7 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   // still spin and the single-threaded CPU sample measured up to 2.7x slow.
   plan.cpu_calibration_ns = run_cpu_calibration().ns_per_sample;
   if (ctx) plan.gpu_calibration_ns = calibrate(*ctx).ns_per_sample;
+  plan.calibration_seconds = since(t0);
   // The path tracer's pilot: independent one-pass images at a quarter of the
   // resolution per side; the first also builds the BVH, so it is not timed.
   RenderSettings pilot = base;
@@ -111,6 +112,7 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   const double pixels = double(base.width) * base.height;
   const double pt_pass = times[times.size() / 2] * pixels / (double(pilot.width) * pilot.height);
   plan.pt_pass_variance = relative_pass_variance(passes);
+  plan.pt_pilot_seconds = since(t0) - plan.calibration_seconds;
 
   if (ctx) {
     // A tiny VSL render compiles the pipelines a first pass would, so the
@@ -123,12 +125,13 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
     renderer.render(warm);
   }
   plan.pilot_seconds = since(t0);
+  plan.warmup_seconds = plan.pilot_seconds - plan.calibration_seconds - plan.pt_pilot_seconds;
   const double left = seconds - plan.pilot_seconds;
   if (left <= 0.0)
     fail("--budget ", seconds, ": planning alone took ", plan.pilot_seconds, " s; give more time");
 
   // margin: what a pass is planned to take, in predicted passes. VSL
-  // passes measure 0.6x to 3.2x their prediction, median 1.1x (the hall the
+  // passes measure 0.7x to 2.2x their prediction, median 1.06x (the hall the
   // most: docs/budget-model.md); planned at its prediction, a choice of two
   // passes ran one and lost to a single pass of four times the lights.
   auto add = [&](std::string name, RenderSettings s, double pass_seconds, double relmse_one_pass, double exponent,

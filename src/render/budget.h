@@ -43,6 +43,9 @@ struct BudgetPlan {
   std::vector<BudgetCandidate> candidates;
   int chosen = 0;
   double pilot_seconds = 0;      // spent planning (pilot, calibrations, pipelines)
+  // Its parts: the two calibrations, the path tracer's pilot, and the tiny
+  // VSL render that builds the pipelines (--stats: budget.planning).
+  double calibration_seconds = 0, pt_pilot_seconds = 0, warmup_seconds = 0;
   double pt_pass_variance = 0;   // the pilot's relMSE of one path-traced pass
   double gpu_calibration_ns = 0, cpu_calibration_ns = 0;
 };
