@@ -215,7 +215,7 @@ VSL_INLINE float brdf_pdf(BrdfParams p, Frame f, vec3 w_o, vec3 w_i) {
 // inv_g: 1 / (vl.z + len_v), G1(w_o)'s denominator. All three depend on the
 // view only, so a caller that evaluates one view toward many directions
 // passes them in (a CPU driver hoists nothing out of a loop).
-VSL_INLINE vec3 brdf_eval_pdf_view(BrdfParams p, Frame f, vec3 w_o, vec3 vl, float len_v, float inv_g,
+VSL_INLINE vec3 brdf_eval_pdf_view(CREF(BrdfParams) p, CREF(Frame) f, vec3 w_o, vec3 vl, float len_v, float inv_g,
                                    vec3 w_i, float ps, OUT(float) pdf) {
   pdf = 0.0f;
   float nl = dot(f.n, w_i);

@@ -19,8 +19,8 @@ VSL_INLINE uint light_stream(uint point, uint light, uint seed) {
 // e: light_eval(e.L), or its unpacked form (the same values); lx:
 // receiver_lobe(r), which a caller shading one receiver with many lights
 // builds once; cone_only: see vsl_contribution.
-VSL_INLINE vec3 light_contribution(Receiver r, LobeSampler lx, LightEval e, uint stream, int method,
-                                   float clamp_max, float multiplier, bool crease, bool cone_only) {
+VSL_INLINE vec3 light_contribution(CREF(Receiver) r, CREF(LobeSampler) lx, CREF(LightEval) e, uint stream,
+                                   int method, float clamp_max, float multiplier, bool crease, bool cone_only) {
   // Bounce-0 records are exact samples of the direct light: never clamped
   // and never diffuse-only.
   bool direct = e.L.extra.z < 0.5f;

@@ -21,12 +21,16 @@ inline float inversesqrt(float x) { return 1.0f / std::sqrt(x); }
 #define VSL_END }
 #define INOUT(T) T&
 #define OUT(T) T&
+// A read-only struct parameter: by reference on the CPU, where the large
+// ones (a lobe sampler, a light) were copied per call and per sample.
+#define CREF(T) const T&
 #define VSL_INLINE inline
 #else
 #define VSL_BEGIN
 #define VSL_END
 #define INOUT(T) inout T
 #define OUT(T) out T
+#define CREF(T) T
 #define VSL_INLINE
 #endif
 

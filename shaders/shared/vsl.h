@@ -150,7 +150,7 @@ VSL_INLINE LobeSampler receiver_lobe(Receiver r) {
 }
 
 // The value and density of the lobe l at w_i.
-VSL_INLINE vec3 lobe_eval_pdf(BrdfParams p, LobeSampler l, vec3 w_i, OUT(float) pdf) {
+VSL_INLINE vec3 lobe_eval_pdf(CREF(BrdfParams) p, CREF(LobeSampler) l, vec3 w_i, OUT(float) pdf) {
   return brdf_eval_pdf_view(p, l.f, l.w_o, l.vl, l.len_v, l.inv_g, w_i, l.ps, pdf);
 }
 
@@ -162,10 +162,10 @@ VSL_INLINE vec3 lobe_eval_pdf(BrdfParams p, LobeSampler l, vec3 w_i, OUT(float) 
 // sampler, not three. False when a BRDF sample falls below its horizon or
 // outside the cone (it then carries no weight). Strategy 0 equals
 // cone_sample, 1 and 2 brdf_sample.
-VSL_INLINE bool vsl_direction(LobeSampler lx, LobeSampler lp, vec3 axis, float sin2, int s, vec3 u,
+VSL_INLINE bool vsl_direction(CREF(LobeSampler) lx, CREF(LobeSampler) lp, vec3 axis, float sin2, int s, vec3 u,
                               OUT(vec3) w) {
   bool light_side = s == 2;
-  LobeSampler l = light_side ? lp : lx;
+  CREF(LobeSampler) l = light_side ? lp : lx;
   bool cone = s == 0;
   bool vndf = !cone && u.x < l.ps;
   vec3 t = l.f.t;
@@ -217,9 +217,9 @@ VSL_INLINE bool vsl_direction(LobeSampler lx, LobeSampler lp, vec3 axis, float s
 // strategies' code out of the shader, which a CPU driver runs whether or not
 // a pair needs it. The result is the same, as the pair takes that path anyway.
 // lx: receiver_lobe(r).
-VSL_INLINE vec3 vsl_contribution(Receiver r, LobeSampler lx, LightEval e, uint samples, uint stream,
-                                  bool crease, bool cone_only) {
-  VslLight L = e.L;
+VSL_INLINE vec3 vsl_contribution(CREF(Receiver) r, CREF(LobeSampler) lx, CREF(LightEval) e, uint samples,
+                                  uint stream, bool crease, bool cone_only) {
+  CREF(VslLight) L = e.L;
   float radius = L.p_radius.w;
   bool directional = e.kind == VL_DIRECTIONAL;
   vec3 axis;

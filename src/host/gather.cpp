@@ -37,10 +37,11 @@ glm::dvec3 gather(const RayScene& rays, const std::vector<shader::VslLight>& lig
   for (std::uint32_t j = 0; j < lights.size(); ++j) {
     const shader::VslLight& L = lights[j];
     if (opt.indirect_only && L.extra.z < 0.5f) continue;
+    // The shadow ray first, as the rows do: it costs far less than the integral.
+    if (!light_visible(rays, r.x, ng, L, scene_magnitude)) continue;
     const glm::vec3 c = shader::light_contribution(r, lx, shader::light_eval(L), shader::light_stream(point, j, opt.seed),
                                                    int(opt.method), opt.clamp, opt.sample_multiplier, opt.crease, false);
     if (c.x <= 0.0f && c.y <= 0.0f && c.z <= 0.0f) continue;
-    if (!light_visible(rays, r.x, ng, L, scene_magnitude)) continue;
     sum += glm::dvec3(c);
   }
   return sum;

@@ -81,12 +81,13 @@ ReducedMatrix rows_on_host(const Scene& scene, const RayScene& rays, const std::
         const uint32_t pixel = pixels[i].y * uint32_t(s.width) + pixels[i].x;
         glm::vec3* row = &m.rgb[std::size_t(i) * m.cols];
         for (uint32_t j = j0; j < j1; ++j) {
-          const shader::VslLight& L = lights[j];
+          // The shadow ray first: it costs a few percent of the integral,
+          // which an occluded light then skips.
+          if (!light_visible(rays, receivers[i].x, normals[i], lights[j], magnitude)) continue;
           const glm::vec3 c = shader::light_contribution(receivers[i], lobes[i], evals[j],
                                                          shader::light_stream(pixel, j, seed), method, s.clamp,
                                                          s.vsl_samples, s.vsl_crease, false);
-          if (!(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f)) continue;
-          if (light_visible(rays, receivers[i].x, normals[i], L, magnitude)) row[j] = c;
+          if (c.x > 0.0f || c.y > 0.0f || c.z > 0.0f) row[j] = c;
         }
       }
     });
