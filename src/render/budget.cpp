@@ -131,7 +131,7 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
     fail("--budget ", seconds, ": planning alone took ", plan.pilot_seconds, " s; give more time");
 
   // margin: what a pass is planned to take, in predicted passes. VSL
-  // passes measure 0.7x to 2.2x their prediction, median 1.06x (the hall the
+  // passes measure 0.7x to 2.3x their prediction, median 1.03x (the hall the
   // most: docs/budget-model.md); planned at its prediction, a choice of two
   // passes ran one and lost to a single pass of four times the lights.
   auto add = [&](std::string name, RenderSettings s, double pass_seconds, double relmse_one_pass, double exponent,

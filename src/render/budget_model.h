@@ -25,11 +25,11 @@ struct VslPass {
   double gpu_per_pixel_column;
 };
 inline constexpr VslPass kVslPasses[] = {
-    {1000, 300, 100, 0.006428, 8.708},
-    {2500, 300, 300, 0.003908, 6.804},
-    {10000, 300, 300, 0.003098, 6.261},
-    {10000, 300, 1000, 0.002243, 7.111},
-    {40000, 300, 1000, 0.002486, 5.571},
+    {1000, 300, 100, 0.006428, 8.625},
+    {2500, 300, 300, 0.003908, 7.8},
+    {10000, 300, 300, 0.003098, 5.864},
+    {10000, 300, 1000, 0.002243, 6.346},
+    {40000, 300, 1000, 0.002486, 5.679},
 };
 inline constexpr double kPtVarianceExponent = 0.558;
 // relMSE of the running mean ~ passes^kPassExponent.
@@ -39,10 +39,10 @@ inline constexpr double kPassExponent = -0.225;
 // No per-light term: every configuration has 300 rows, so the fit cannot
 // tell tracing and sizing a light from its rows.
 inline constexpr double kGpuFixed = 0;               // GPU samples per pass
-inline constexpr double kGpuPerColumn = 1.212e+05;   // per shadow-mapped column: its cube map
-inline constexpr double kGpuPerColumnView = 1.716e+04;  // per column, times triangles^kTriangleExponent
+inline constexpr double kGpuPerColumn = 1.647e+05;   // per shadow-mapped column: its cube map
+inline constexpr double kGpuPerColumnView = 1.198e+04;  // per column, times triangles^kTriangleExponent
 inline constexpr double kTriangleExponent = 0.3;     // vsl bench's scale/ cases: culled, simplified
-inline constexpr double kCpuFixed = 1.302e+07;       // CPU samples per pass, per thread
-inline constexpr double kCpuPerRowLight = 17.01;     // one (row, light) of the reduced matrix, with its light
+inline constexpr double kCpuFixed = 8.024e+06;       // CPU samples per pass, per thread
+inline constexpr double kCpuPerRowLight = 12.92;     // one (row, light) of the reduced matrix, with its light
 
 }  // namespace vsl::budget_model
