@@ -91,6 +91,7 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   plan.calibration_seconds = since(t0);
   // The path tracer's pilot: independent one-pass images at a quarter of the
   // resolution per side; the first also builds the BVH, so it is not timed.
+  const auto t_pilot = Clock::now();
   RenderSettings pilot = base;
   pilot.method = Method::Pt;
   // At least 16 pixels a side: at 32x32 an 8x8 pilot's V and pass time
@@ -112,9 +113,10 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   const double pixels = double(base.width) * base.height;
   const double pt_pass = times[times.size() / 2] * pixels / (double(pilot.width) * pilot.height);
   plan.pt_pass_variance = relative_pass_variance(passes);
-  plan.pt_pilot_seconds = since(t0) - plan.calibration_seconds;
+  plan.pt_pilot_seconds = since(t_pilot);
 
   if (ctx) {
+    const auto t_warm = Clock::now();
     // A tiny VSL render compiles the pipelines a first pass would, so the
     // model's steady-state pass time holds from the first pass on.
     RenderSettings warm = base;
@@ -123,9 +125,9 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
     warm.lights = 64, warm.rows = 8, warm.cols = 8;
     warm.spp = 1, warm.quiet = true;
     renderer.render(warm);
+    plan.warmup_seconds = since(t_warm);
   }
   plan.pilot_seconds = since(t0);
-  plan.warmup_seconds = plan.pilot_seconds - plan.calibration_seconds - plan.pt_pilot_seconds;
   const double left = seconds - plan.pilot_seconds;
   if (left <= 0.0)
     fail("--budget ", seconds, ": planning alone took ", plan.pilot_seconds, " s; give more time");

@@ -87,11 +87,12 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
     EXPECT_GT(plan.gpu_calibration_ns, 0.0);
     EXPECT_GT(plan.cpu_calibration_ns, 0.0);
     EXPECT_LT(plan.pilot_seconds, seconds);
-    // The parts add up to the whole, each measured.
+    // Each part timed on its own, and together they cover the whole:
+    // nothing in planning goes untimed (the gaps between them are microseconds).
     EXPECT_GT(plan.calibration_seconds, 0.0);
     EXPECT_GT(plan.pt_pilot_seconds, 0.0);
     EXPECT_GT(plan.warmup_seconds, 0.0);
-    EXPECT_NEAR(plan.calibration_seconds + plan.pt_pilot_seconds + plan.warmup_seconds, plan.pilot_seconds, 1e-9);
+    EXPECT_NEAR(plan.calibration_seconds + plan.pt_pilot_seconds + plan.warmup_seconds, plan.pilot_seconds, 1e-3);
     double best = std::numeric_limits<double>::infinity();
     for (const BudgetCandidate& c : plan.candidates) {
       EXPECT_GT(c.pass_seconds, 0.0) << c.name;
