@@ -9,6 +9,11 @@
 //   vsl-budget-cost SCENE [--res N] [--passes P] [--out DIR]
 // writes DIR/cost-SCENE-N.csv, one row per pass; the first pass of each
 // configuration also builds what the Renderer keeps (fit_budget.py drops it).
+//   vsl-budget-cost SCENE --pilot P [--out DIR]
+// writes DIR/pilot-SCENE.csv instead: the VSL pilot's P (render/budget.h,
+// vsl_pilot_variance) from all P passes, its expectation for the error
+// fit, and from each disjoint run of the passes --budget takes (and of 4),
+// its spread.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -23,6 +28,7 @@
 #include "core/error.h"
 #include "gpu/calibration.h"
 #include "gpu/context.h"
+#include "render/budget.h"
 #include "render/budget_model.h"
 #include "render/renderer.h"
 #include "scene/builtin.h"
@@ -34,12 +40,13 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   try {
     std::string scene_name = "cornell-glossy", out_dir = "budget-cost";
-    int res = 128, passes = 3;
+    int res = 128, passes = 3, pilot = 0;
     for (sweep::Args args(argc, argv); args.next();) {
       const std::string& a = args.arg();
       if (a == "--res") res = int(args.integer(8, 4096));
       else if (a == "--passes") passes = int(args.integer(2, 100));  // the first is dropped
       else if (a == "--out") out_dir = args.value();
+      else if (a == "--pilot") pilot = int(args.integer(2, 1000));
       else if (args.positional()) scene_name = a;
       else args.unknown();
     }
@@ -50,6 +57,28 @@ int main(int argc, char** argv) {
     co.quiet = true;
     Context ctx(co);
     const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    if (pilot > 0) {
+      RenderSettings rs;  // --budget's base at the sweep's 128x128
+      rs.width = rs.height = 128;
+      rs.quiet = true;
+      Renderer renderer(&ctx, scene);
+      const auto t = std::chrono::steady_clock::now();
+      const std::vector<Image> images = vsl_pilot_images(renderer, rs, pilot);
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+      const double p = relative_pass_variance(images);
+      std::string csv = "scene,passes,vsl_pass_variance,seconds_per_pass,device\n";
+      // --budget's 2 passes, and 4 for comparison (docs/budget-model.md).
+      for (std::size_t n : {std::size_t(pilot), std::size_t(budget_model::kVslPilotPasses), std::size_t(4)})
+        for (std::size_t i = 0; i + n <= images.size(); i += n) {
+          const std::vector<Image> run(images.begin() + std::ptrdiff_t(i), images.begin() + std::ptrdiff_t(i + n));
+          csv += cat(stem, ",", n, ",", relative_pass_variance(run), ",", s / pilot, ",\"", ctx.device_name(), "\"\n");
+        }
+      const std::string path = cat(out_dir, "/pilot-", stem, ".csv");
+      write_text_file(path, csv);
+      std::printf("%s: the VSL pilot's P %.4g from %d passes (%.1f s); wrote %s\n", stem.c_str(), p, pilot, s,
+                  path.c_str());
+      return 0;
+    }
 
     std::string csv = "scene,lights,rows,cols,pixels,triangles,pass,seconds,gpu_calibration_ns,cpu_calibration_ns,"
                       "threads,device\n";

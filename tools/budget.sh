@@ -2,8 +2,9 @@
 # The --budget model and its check (docs/budget-model.md, docs/budget.md):
 # times the model's pass configurations on the sweep's scenes at 128x128 and
 # 512x512 (build/vsl-budget-cost, cached in build/budget-cost/; delete a CSV
-# to remeasure; about 22 minutes in all), fits the model's cost to them and
-# its error to the tradeoff sweep's CSVs (bash tools/tradeoff.sh first; the
+# to remeasure; about 22 minutes in all) and the VSL pilot on each scene
+# (build/budget-cost/pilot-*.csv, 16 passes, 2-7 s a scene), fits the
+# model's cost to them and its error to the tradeoff sweep's CSVs (bash tools/tradeoff.sh first; the
 # printed constants belong in src/render/budget_model.h), then runs
 # --budget 2, 8 and 30 s on the sweep's scenes, with each of the sweep's three
 # seeds, against the sweep at those times, and redraws the sweep's plots
@@ -31,9 +32,10 @@ for s in $scenes; do
   for r in 128 512; do
     [ -f "build/budget-cost/cost-$s-$r.csv" ] || build/vsl-budget-cost "$s" --res "$r" --out build/budget-cost
   done
+  [ -f "build/budget-cost/pilot-$s.csv" ] || build/vsl-budget-cost "$s" --pilot 16 --out build/budget-cost
 done
 /usr/bin/python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --cost build/budget-cost/cost-*.csv \
-  --doc docs/budget-model.md
+  --pilot build/budget-cost/pilot-*.csv --doc docs/budget-model.md
 status=0
 /usr/bin/python3 tools/budget_eval.py --scenes "$(echo $scenes)" --seeds "1 2 3" --out docs/budget.md \
   --csv build/tradeoff/budget-runs.csv || status=$?

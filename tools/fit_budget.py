@@ -2,7 +2,8 @@
 """Fits the --budget model (src/render/budget_model.h) to the sweeps.
 
     python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv \
-        --cost build/budget-cost/cost-*.csv [--doc docs/budget-model.md]
+        --cost build/budget-cost/cost-*.csv --pilot build/budget-cost/pilot-*.csv \
+        [--doc docs/budget-model.md]
 
 Cost of one VSL pass, in the machine's calibration samples, fitted to the
 progressive passes of `vsl-budget-cost` (the model's own configurations,
@@ -18,8 +19,12 @@ each configuration (less the reference's own noise) is a V^b, V the
 scene's one-pass path-traced relMSE (which --budget's pilot measures; taken
 from the longest path-traced runs, relMSE n / (1 + n / 4096), since one
 pass's relMSE is heavy-tailed), fitted in log-log over the scenes, and
-checked scene by scene against the fit to the other scenes;
-the pass exponent k is the mean over scenes and configurations of the
+checked scene by scene against the fit to the other scenes. Where the
+budget affords the VSL pilot (vsl-budget-cost --pilot), one pass's relMSE
+is p_c P instead, P the pilot's relative pass variance: p_c fitted to the
+log-mean of the pilot's 2-pass estimates (what --budget measures), checked
+held out the same way, and against each single estimate (what one run
+sees); the pass exponent k is the mean over scenes and configurations of the
 log-log slope of the progressive runs' relMSE against their passes.
 Prints the C++ table; --doc writes the fit against the measurements.
 """
@@ -63,6 +68,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("csv", nargs="+")
     ap.add_argument("--cost", nargs="+", required=True, help="vsl-budget-cost's CSVs")
+    ap.add_argument("--pilot", nargs="+", required=True, help="vsl-budget-cost --pilot's CSVs")
     ap.add_argument("--doc")
     args = ap.parse_args()
     rows = []
@@ -181,11 +187,37 @@ def main():
 
     a_v, b = fit(v_pt, scenes)
     loo_v, per_v = held_out(v_pt)
-    table = [(c[0], c[1], c[2], a_v[c], gc[c]) for c in CONFIGS]
+
+    # The VSL pilot: P per scene, its 2- and 4-pass estimates.
+    pilot = defaultdict(lambda: defaultdict(list))
+    for p_ in args.pilot:
+        with open(p_, newline="") as f:
+            for r in csv.DictReader(f):
+                pilot[r["scene"]][int(r["passes"])].append(float(r["vsl_pass_variance"]))
+    if any(s_ not in pilot or 2 not in pilot[s_] for s_ in scenes):
+        sys.exit("fit_budget: no VSL pilot on every scene; run build/vsl-budget-cost SCENE --pilot 16")
+    p_pilot = {s_: math.exp(statistics.fmean(math.log(x) for x in pilot[s_][2])) for s_ in scenes}
+
+    def fit_pilot(train):
+        """relMSE = p_c P (slope 1: the pilot measures the same kind of error)."""
+        return {c: math.exp(statistics.fmean(math.log(one_pass(c, s_) / p_pilot[s_]) for s_ in train)) for c in CONFIGS}
+
+    per_p, single = {}, {2: [], 4: []}
+    for s_ in scenes:
+        p_c = fit_pilot([t for t in scenes if t != s_])
+        per_p[s_] = [math.log(one_pass(c, s_) / (p_c[c] * p_pilot[s_])) for c in CONFIGS]
+        for n in single:
+            single[n] += [math.log(one_pass(c, s_) / (p_c[c] * x)) for x in pilot[s_].get(n, []) for c in CONFIGS]
+    loo_p = math.sqrt(statistics.fmean(e * e for v in per_p.values() for e in v))
+    loo_single = {n: math.sqrt(statistics.fmean(e * e for e in v)) for n, v in single.items() if v}
+    p_all = fit_pilot(scenes)
+    table = [(c[0], c[1], c[2], a_v[c], p_all[c], gc[c]) for c in CONFIGS]
+    print(f"held out: V model {math.exp(loo_v):.2f}x; pilot {math.exp(loo_p):.2f}x (one run's estimate: "
+          + ", ".join(f"{n} passes {math.exp(v):.2f}x" for n, v in sorted(loo_single.items())) + ")")
 
     print("inline constexpr VslPass kVslPasses[] = {")
-    for lights, nrows, cols, av, gcc in table:
-        print(f"    {{{lights}, {nrows}, {cols}, {av:.4g}, {gcc:.4g}}},")
+    for lights, nrows, cols, av, pc, gcc in table:
+        print(f"    {{{lights}, {nrows}, {cols}, {av:.4g}, {pc:.4g}, {gcc:.4g}}},")
     print("};")
     print(f"inline constexpr double kPassExponent = {k:.3f};")
     print(f"inline constexpr double kPtVarianceExponent = {b:.3f};")
@@ -197,7 +229,7 @@ def main():
 
     if args.doc:
         lines = ["# The --budget model", "",
-                 "Fitted by `python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --cost build/budget-cost/cost-*.csv "
+                 "Fitted by `python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --cost build/budget-cost/cost-*.csv --pilot build/budget-cost/pilot-*.csv "
                  "--doc docs/budget-model.md` (`bash tools/budget.sh`): the cost to `build/vsl-budget-cost`'s passes, "
                  "the error to the sweeps of `bash tools/tradeoff.sh` (128x128); the constants are in "
                  "`src/render/budget_model.h`.", "",
@@ -233,7 +265,7 @@ def main():
                   f"relMSE on the scene, from its longest runs ("
                   + ", ".join(f"{s_} {v_pt[s_]:.3g}" for s_ in scenes) + "; --budget's pilot estimates it).", "",
                   "| lights | rows | cols | a | one-pass relMSE measured / predicted, per scene |", "|---|---|---|---|---|"]
-        for lights, nrows, cols, a, _ in table:
+        for lights, nrows, cols, a, _, _ in table:
             ps = ", ".join(f"{s_} {one_pass((lights, nrows, cols), s_):.4f} / {a * v_pt[s_] ** b:.4f}" for s_ in scenes)
             lines.append(f"| {lights} | {nrows} | {cols} | {a:.4g} | {ps} |")
         lines += ["", "Held out: each scene's one-pass relMSE predicted by the same fit to the other scenes, as the "
@@ -244,6 +276,28 @@ def main():
             rv = math.sqrt(statistics.fmean(e * e for e in per_v[s_]))
             lines.append(f"| {s_} | {math.exp(rv):.2f}x | {math.exp(statistics.fmean(per_v[s_])):.2f}x |")
         lines.append(f"| all | {math.exp(loo_v):.2f}x | |")
+        lines += ["", "### With the VSL pilot", "",
+                  "Where the budget affords it (budget_model.h: from "
+                  "kVslPilotMinSeconds on), --budget renders small independent VSL images (about 1,024 pixels, "
+                  "1,000 lights, 100 rows and columns, 128^2 shadow maps) and measures P, their relative pass "
+                  "variance (the path tracer's pilot's measure). One pass's relMSE is then p_c P. P per scene, "
+                  "the log-mean of `vsl-budget-cost SCENE --pilot 16`'s eight 2-pass estimates (their range in "
+                  "brackets): " + ", ".join(f"{s_} {p_pilot[s_]:.4f} ({min(pilot[s_][2]):.4f}-{max(pilot[s_][2]):.4f})"
+                                            for s_ in scenes) + ".", "",
+                  "| lights | rows | cols | p | one-pass relMSE measured / predicted, per scene |", "|---|---|---|---|---|"]
+        for lights, nrows, cols, _, pc, _ in table:
+            ps = ", ".join(f"{s_} {one_pass((lights, nrows, cols), s_):.4f} / {pc * p_pilot[s_]:.4f}" for s_ in scenes)
+            lines.append(f"| {lights} | {nrows} | {cols} | {pc:.4g} | {ps} |")
+        lines += ["", "Held out as above. The last column is what one run sees: its own 2-pass (or 4-pass) "
+                  "estimate of P in place of the scene's log-mean.", "",
+                  "| held-out scene | error factor | bias |", "|---|---|---|"]
+        for s_ in scenes:
+            rv = math.sqrt(statistics.fmean(e * e for e in per_p[s_]))
+            lines.append(f"| {s_} | {math.exp(rv):.2f}x | {math.exp(statistics.fmean(per_p[s_])):.2f}x |")
+        lines.append(f"| all | {math.exp(loo_p):.2f}x | |")
+        lines += ["", "One run's estimate, held out: " + ", ".join(
+            f"{n} passes {math.exp(v):.2f}x" for n, v in sorted(loo_single.items())) + " (the V model: "
+            f"{math.exp(loo_v):.2f}x)."]
         with open(args.doc + ".tmp", "w") as f:
             f.write("\n".join(lines) + "\n")
         import os

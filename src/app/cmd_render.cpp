@@ -246,8 +246,11 @@ int cmd_render(const Options& o) {
                      {"planning_seconds", plan->pilot_seconds},
                      {"planning", {{"calibrations", plan->calibration_seconds},
                                    {"pt_pilot", plan->pt_pilot_seconds},
-                                   {"vsl_warmup", plan->warmup_seconds}}},
+                                   {"vsl_warmup", plan->warmup_seconds},
+                                   {"vsl_pilot", plan->vsl_pilot_seconds}}},
                      {"pt_pass_variance", plan->pt_pass_variance},
+                     {"vsl_pilot_passes", plan->vsl_pilot_passes},
+                     {"vsl_pass_variance", plan->vsl_pass_variance},
                      {"gpu_calibration_ns", plan->gpu_calibration_ns},
                      {"cpu_calibration_ns", plan->cpu_calibration_ns}};
     }

@@ -34,6 +34,30 @@ double vsl_pass_seconds(const budget_model::VslPass& v, double pixels, double tr
 
 }  // namespace
 
+std::vector<Image> vsl_pilot_images(Renderer& renderer, const RenderSettings& base, int passes) {
+  using namespace budget_model;
+  RenderSettings p = base;
+  p.method = Method::Vsl;
+  const double aspect = double(base.width) / double(base.height);
+  p.width = std::clamp(int(std::lround(std::sqrt(kVslPilotPixels * aspect))), 1, base.width);
+  p.height = std::clamp(int(std::lround(std::sqrt(kVslPilotPixels / aspect))), 1, base.height);
+  p.lights = kVslPilotLights, p.rows = kVslPilotRows, p.cols = kVslPilotCols;
+  p.light_shadow_resolution = kVslPilotShadowRes;
+  p.spp = 1;
+  p.time_limit = 0.0, p.checkpoint = 0;
+  p.quiet = true;
+  std::vector<Image> images;
+  for (int k = 0; k < passes; ++k) {
+    p.seed = base.seed + 104729u * std::uint64_t(k + 1);
+    images.push_back(renderer.render(p).image);
+  }
+  return images;
+}
+
+double vsl_pilot_variance(Renderer& renderer, const RenderSettings& base, int passes) {
+  return relative_pass_variance(vsl_pilot_images(renderer, base, passes));
+}
+
 double relative_pass_variance(const std::vector<Image>& passes) {
   const int W = passes[0].width, H = passes[0].height;
   const std::size_t n = passes.size(), px = std::size_t(W) * H;
@@ -126,6 +150,14 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
     warm.spp = 1, warm.quiet = true;
     renderer.render(warm);
     plan.warmup_seconds = since(t_warm);
+    // The VSL pilot, where the budget affords it (after the warm-up, so that
+    // it does not pay for compiling).
+    if (seconds >= budget_model::kVslPilotMinSeconds) {
+      const auto t_vsl = Clock::now();
+      plan.vsl_pilot_passes = budget_model::kVslPilotPasses;
+      plan.vsl_pass_variance = vsl_pilot_variance(renderer, base, plan.vsl_pilot_passes);
+      plan.vsl_pilot_seconds = since(t_vsl);
+    }
   }
   plan.pilot_seconds = since(t0);
   const double left = seconds - plan.pilot_seconds;
@@ -162,7 +194,9 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
       add(cat("vsl-progressive (", v.lights, " lights, ", v.rows, " rows, ", v.cols, " columns per pass)"), s,
           vsl_pass_seconds(v, pixels, double(scene.triangle_count()), threads, plan.gpu_calibration_ns,
                            plan.cpu_calibration_ns),
-          v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent),
+          plan.vsl_pilot_passes > 0
+              ? v.relmse_pilot_scale * plan.vsl_pass_variance
+              : v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent),
           budget_model::kPassExponent, 1.3);
     }
   }

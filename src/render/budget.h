@@ -14,8 +14,10 @@
 //    triangles and lights.
 //  - Error. The path tracer: the pilot's per-pixel variance over
 //    (mean^2 + 0.01), V, divided by the passes. Progressive VSL: one pass's
-//    relMSE a_c V^b (a scene hard for the path tracer is harder for VSL
-//    too, less so), times passes^k; a_c, b and k fitted to the sweeps.
+//    relMSE p_c P, P the same measure over a VSL pilot's small renders,
+//    where the budget affords them (budget_model.h); otherwise a_c V^b (a
+//    scene hard for the path tracer is harder for VSL too, less so); times
+//    passes^k. p_c, a_c, b and k fitted to the sweeps.
 // Planning also compiles the VSL pipelines (a tiny render), so that a first
 // pass costs what the model says. The chosen candidate runs with
 // time_limit_fits: it stops before a pass that would end past the budget.
@@ -43,10 +45,13 @@ struct BudgetPlan {
   std::vector<BudgetCandidate> candidates;
   int chosen = 0;
   double pilot_seconds = 0;      // spent planning (pilot, calibrations, pipelines)
-  // Its parts: the two calibrations, the path tracer's pilot, and the tiny
-  // VSL render that builds the pipelines (--stats: budget.planning).
-  double calibration_seconds = 0, pt_pilot_seconds = 0, warmup_seconds = 0;
+  // Its parts: the two calibrations, the path tracer's pilot, the tiny VSL
+  // render that builds the pipelines and the VSL pilot (--stats:
+  // budget.planning).
+  double calibration_seconds = 0, pt_pilot_seconds = 0, warmup_seconds = 0, vsl_pilot_seconds = 0;
   double pt_pass_variance = 0;   // the pilot's relMSE of one path-traced pass
+  int vsl_pilot_passes = 0;      // 0: the budget did not afford the VSL pilot
+  double vsl_pass_variance = 0;  // the VSL pilot's P (vsl_pilot_variance)
   double gpu_calibration_ns = 0, cpu_calibration_ns = 0;
 };
 
@@ -59,6 +64,13 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
 // pixel from the passes, r^2 from their mean over the pixels around (3x3,
 // up to 7x7 where noisy), less that mean's own variance.
 double relative_pass_variance(const std::vector<Image>& passes);
+
+// The VSL pilot's P: relative_pass_variance of `passes` independent VSL
+// renders of budget_model's pilot settings (about kVslPilotPixels, base's
+// aspect and scene settings), seeded apart from base's own passes.
+double vsl_pilot_variance(Renderer& renderer, const RenderSettings& base, int passes);
+// Its renders.
+std::vector<Image> vsl_pilot_images(Renderer& renderer, const RenderSettings& base, int passes);
 
 // One line for stderr: the choice and every candidate's prediction.
 std::string describe(const BudgetPlan& plan);

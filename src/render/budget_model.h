@@ -13,24 +13,40 @@
 namespace vsl::budget_model {
 
 // Progressive VSL's per-pass configurations. One pass's relMSE on a scene
-// is relmse_scale * V^kPtVarianceExponent, V the path tracer's one-pass
-// relMSE (the pilot's estimate), fitted over the sweeps' scenes. Its
-// columns cost gpu_per_pixel_column GPU samples per (pixel, column): per
-// configuration, as their lights' widths (and so the culling and the
-// balance heuristic's iterations) differ.
+// is relmse_pilot_scale * P, P the VSL pilot's relative pass variance
+// (below), where the budget affords the pilot; otherwise relmse_scale *
+// V^kPtVarianceExponent, V the path tracer's one-pass relMSE (its pilot's
+// estimate). Both fitted over the sweeps' scenes. Its columns cost
+// gpu_per_pixel_column GPU samples per (pixel, column): per configuration,
+// as their lights' widths (and so the culling and the balance heuristic's
+// iterations) differ.
 struct VslPass {
   std::uint64_t lights;
   int rows, cols;
   double relmse_scale;
+  double relmse_pilot_scale;
   double gpu_per_pixel_column;
 };
 inline constexpr VslPass kVslPasses[] = {
-    {1000, 300, 100, 0.006428, 8.625},
-    {2500, 300, 300, 0.003908, 7.8},
-    {10000, 300, 300, 0.003098, 5.864},
-    {10000, 300, 1000, 0.002243, 6.346},
-    {40000, 300, 1000, 0.002486, 5.679},
+    {1000, 300, 100, 0.006428, 2.192, 8.625},
+    {2500, 300, 300, 0.003908, 1.333, 7.8},
+    {10000, 300, 300, 0.003098, 1.057, 5.864},
+    {10000, 300, 1000, 0.002243, 0.765, 6.346},
+    {40000, 300, 1000, 0.002486, 0.8479, 5.679},
 };
+
+// The VSL pilot: kVslPilotPasses small independent VSL renders of about
+// kVslPilotPixels (the image's aspect), whose per-pixel variance between
+// them measures how hard the scene is for VSL itself. Held out scene by
+// scene it predicts one pass's relMSE within 1.96x (rms), where V gives
+// 2.59x (docs/budget-model.md: the kitchen 0.20x, the gallery 2.5x). It
+// costs 0.1-0.4 s a pass, so it runs from kVslPilotMinSeconds on. Four
+// passes would give 1.81x: not worth the hall's 0.8 s more.
+inline constexpr double kVslPilotPixels = 1024;
+inline constexpr std::uint64_t kVslPilotLights = 1000;
+inline constexpr int kVslPilotRows = 100, kVslPilotCols = 100, kVslPilotShadowRes = 128;
+inline constexpr double kVslPilotMinSeconds = 6;
+inline constexpr int kVslPilotPasses = 2;
 inline constexpr double kPtVarianceExponent = 0.558;
 // relMSE of the running mean ~ passes^kPassExponent.
 inline constexpr double kPassExponent = -0.225;

@@ -3,6 +3,7 @@
 // predictions, with every candidate's prediction consistent.
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "core/random.h"
 #include "gpu/calibration.h"
 #include "render/budget.h"
+#include "render/budget_model.h"
 #include "scene/builtin.h"
 #include "support/gpu.h"
 
@@ -80,8 +82,11 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
   RenderSettings s;
   s.width = s.height = 64;
   s.quiet = true;
-  for (double seconds : {3.0, 8.0}) {  // planning takes about 0.3 s here, 0.6 s sanitized
+  // Planning takes about 0.3 s here (0.6 s sanitized), and 0.2 s more with
+  // the VSL pilot, which 8 s affords and 3 s does not.
+  for (double seconds : {3.0, 8.0}) {
     const BudgetPlan plan = plan_budget(renderer, ctx.get(), scene, s, seconds);
+    const bool vsl_pilot = seconds >= budget_model::kVslPilotMinSeconds;
     ASSERT_GE(plan.candidates.size(), 2u);
     EXPECT_GT(plan.pt_pass_variance, 0.0);
     EXPECT_GT(plan.gpu_calibration_ns, 0.0);
@@ -92,7 +97,11 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
     EXPECT_GT(plan.calibration_seconds, 0.0);
     EXPECT_GT(plan.pt_pilot_seconds, 0.0);
     EXPECT_GT(plan.warmup_seconds, 0.0);
-    EXPECT_NEAR(plan.calibration_seconds + plan.pt_pilot_seconds + plan.warmup_seconds, plan.pilot_seconds, 1e-3);
+    EXPECT_EQ(plan.vsl_pilot_passes, vsl_pilot ? budget_model::kVslPilotPasses : 0);
+    EXPECT_EQ(plan.vsl_pilot_seconds > 0.0, vsl_pilot);
+    EXPECT_EQ(plan.vsl_pass_variance > 0.0, vsl_pilot);
+    EXPECT_NEAR(plan.calibration_seconds + plan.pt_pilot_seconds + plan.warmup_seconds + plan.vsl_pilot_seconds,
+                plan.pilot_seconds, 1e-3);
     double best = std::numeric_limits<double>::infinity();
     for (const BudgetCandidate& c : plan.candidates) {
       EXPECT_GT(c.pass_seconds, 0.0) << c.name;
@@ -108,7 +117,51 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
     const BudgetCandidate& pt = plan.candidates[0];
     EXPECT_EQ(pt.settings.method, Method::Pt);
     EXPECT_NEAR(pt.relmse, plan.pt_pass_variance / pt.passes, 1e-12);
+    // Each VSL configuration's: p_c P with the VSL pilot, a_c V^b without,
+    // times its passes^k.
+    ASSERT_EQ(plan.candidates.size(), 1 + std::size(budget_model::kVslPasses));
+    for (std::size_t i = 0; i < std::size(budget_model::kVslPasses); ++i) {
+      const budget_model::VslPass& v = budget_model::kVslPasses[i];
+      const BudgetCandidate& c = plan.candidates[i + 1];
+      EXPECT_EQ(c.settings.lights, v.lights) << c.name;
+      EXPECT_EQ(c.settings.cols, v.cols) << c.name;
+      if (!(c.passes >= 1.0)) continue;
+      const double one = vsl_pilot ? v.relmse_pilot_scale * plan.vsl_pass_variance
+                                   : v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent);
+      EXPECT_NEAR(c.relmse, one * std::pow(c.passes, budget_model::kPassExponent), 1e-9 * c.relmse) << c.name;
+    }
   }
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// The VSL pilot's renders: about kVslPilotPixels in the image's aspect,
+// whatever its resolution (the model's p_c were fitted at 128x128), so the
+// same estimate at 128x128 and 512x512; independent of the run's own seed's
+// passes, and seeded by it.
+TEST(Budget, VslPilotIsTheSameAtEveryResolution) {
+  const Scene scene = load_scene("cornell-glossy");
+  auto ctx = test::make_test_context();
+  Renderer renderer(ctx.get(), scene);
+  RenderSettings s;
+  s.quiet = true;
+  s.width = s.height = 128;
+  const std::vector<Image> a = vsl_pilot_images(renderer, s, 2);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0].width, 32);
+  EXPECT_EQ(a[0].height, 32);
+  s.width = s.height = 512;
+  const std::vector<Image> b = vsl_pilot_images(renderer, s, 2);
+  EXPECT_EQ(relative_pass_variance(a), relative_pass_variance(b));
+  EXPECT_GT(relative_pass_variance(a), 0.0);
+  s.width = 512, s.height = 256;
+  const std::vector<Image> wide = vsl_pilot_images(renderer, s, 1);
+  EXPECT_EQ(wide[0].width, 45);
+  EXPECT_EQ(wide[0].height, 23);
+  s.width = s.height = 16;  // never above the image itself
+  EXPECT_EQ(vsl_pilot_images(renderer, s, 1)[0].width, 16);
+  s.width = s.height = 128;
+  s.seed = 2;
+  EXPECT_NE(relative_pass_variance(vsl_pilot_images(renderer, s, 2)), relative_pass_variance(a));
   EXPECT_EQ(ctx->validation_messages(), 0);
 }
 
