@@ -40,12 +40,16 @@ inline constexpr VslPass kVslPasses[] = {
 // them measures how hard the scene is for VSL itself. Held out scene by
 // scene it predicts one pass's relMSE within 1.96x (rms), where V gives
 // 2.59x (docs/budget-model.md: the kitchen 0.20x, the gallery 2.5x). It
-// costs 0.1-0.4 s a pass, so it runs from kVslPilotMinSeconds on. Four
-// passes would give 1.81x: not worth the hall's 0.8 s more.
+// costs 0.1-0.4 s a pass, so it runs from kVslPilotMinSeconds on. Run from
+// 6 s, the check (docs/budget.md) found 17 of 18 runs at 30 s within noise
+// of the best (11 in the run before, without it), but 9 of 18 at 8 s (11
+// before), where it took up to a tenth of the budget and the hall's one
+// pass then ended at 1.11 T. Four passes would give 1.81x: not worth the
+// hall's 0.8 s more.
 inline constexpr double kVslPilotPixels = 1024;
 inline constexpr std::uint64_t kVslPilotLights = 1000;
 inline constexpr int kVslPilotRows = 100, kVslPilotCols = 100, kVslPilotShadowRes = 128;
-inline constexpr double kVslPilotMinSeconds = 6;
+inline constexpr double kVslPilotMinSeconds = 15;
 inline constexpr int kVslPilotPasses = 2;
 inline constexpr double kPtVarianceExponent = 0.558;
 // relMSE of the running mean ~ passes^kPassExponent.

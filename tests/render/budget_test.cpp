@@ -82,9 +82,10 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
   RenderSettings s;
   s.width = s.height = 64;
   s.quiet = true;
-  // Planning takes about 0.3 s here (0.6 s sanitized), and 0.2 s more with
-  // the VSL pilot, which 8 s affords and 3 s does not.
-  for (double seconds : {3.0, 8.0}) {
+  // Planning takes about 0.3 s here (0.6 s sanitized), and 0.3 s more with
+  // the VSL pilot, which 20 s affords and 3 s does not. Nothing is rendered
+  // beyond the pilots.
+  for (double seconds : {3.0, 20.0}) {
     const BudgetPlan plan = plan_budget(renderer, ctx.get(), scene, s, seconds);
     const bool vsl_pilot = seconds >= budget_model::kVslPilotMinSeconds;
     ASSERT_GE(plan.candidates.size(), 2u);
