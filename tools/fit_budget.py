@@ -227,6 +227,13 @@ def main():
     print(f"inline constexpr double kCpuFixed = {c0:.4g};")
     print(f"inline constexpr double kCpuPerRowLight = {cr:.4g};")
 
+    def held_out_table(per, loo):
+        out = ["| held-out scene | error factor | bias |", "|---|---|---|"]
+        for s_ in scenes:
+            rv = math.sqrt(statistics.fmean(e * e for e in per[s_]))
+            out.append(f"| {s_} | {math.exp(rv):.2f}x | {math.exp(statistics.fmean(per[s_])):.2f}x |")
+        return out + [f"| all | {math.exp(loo):.2f}x | |"]
+
     if args.doc:
         lines = ["# The --budget model", "",
                  "Fitted by `python3 tools/fit_budget.py build/tradeoff/tradeoff-*.csv --cost build/budget-cost/cost-*.csv --pilot build/budget-cost/pilot-*.csv "
@@ -271,11 +278,7 @@ def main():
         lines += ["", "Held out: each scene's one-pass relMSE predicted by the same fit to the other scenes, as the "
                   "factor e^(rms log error) over the configurations, and its bias, the geometric mean of measured over "
                   "predicted (above 1: the model under-predicts). This is what a scene outside the sweep can expect.", "",
-                  "| held-out scene | error factor | bias |", "|---|---|---|"]
-        for s_ in scenes:
-            rv = math.sqrt(statistics.fmean(e * e for e in per_v[s_]))
-            lines.append(f"| {s_} | {math.exp(rv):.2f}x | {math.exp(statistics.fmean(per_v[s_])):.2f}x |")
-        lines.append(f"| all | {math.exp(loo_v):.2f}x | |")
+                  ] + held_out_table(per_v, loo_v)
         lines += ["", "### With the VSL pilot", "",
                   "Where the budget affords it (budget_model.h: from "
                   "kVslPilotMinSeconds on), --budget renders small independent VSL images (about 1,024 pixels, "
@@ -288,14 +291,8 @@ def main():
         for lights, nrows, cols, _, pc, _ in table:
             ps = ", ".join(f"{s_} {one_pass((lights, nrows, cols), s_):.4f} / {pc * p_pilot[s_]:.4f}" for s_ in scenes)
             lines.append(f"| {lights} | {nrows} | {cols} | {pc:.4g} | {ps} |")
-        lines += ["", "Held out as above. The last column is what one run sees: its own 2-pass (or 4-pass) "
-                  "estimate of P in place of the scene's log-mean.", "",
-                  "| held-out scene | error factor | bias |", "|---|---|---|"]
-        for s_ in scenes:
-            rv = math.sqrt(statistics.fmean(e * e for e in per_p[s_]))
-            lines.append(f"| {s_} | {math.exp(rv):.2f}x | {math.exp(statistics.fmean(per_p[s_])):.2f}x |")
-        lines.append(f"| all | {math.exp(loo_p):.2f}x | |")
-        lines += ["", "One run's estimate, held out: " + ", ".join(
+        lines += ["", "Held out as above:", ""] + held_out_table(per_p, loo_p)
+        lines += ["", "What one run sees, its own estimate of P in place of the scene's log-mean, held out: " + ", ".join(
             f"{n} passes {math.exp(v):.2f}x" for n, v in sorted(loo_single.items())) + " (the V model: "
             f"{math.exp(loo_v):.2f}x)."]
         with open(args.doc + ".tmp", "w") as f:
