@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
       const std::vector<Image> images = vsl_pilot_images(renderer, rs, pilot);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
       const double p = relative_pass_variance(images);
+      // seconds_per_pass: the mean, the first pass's pipeline builds included.
       std::string csv = "scene,passes,vsl_pass_variance,seconds_per_pass,device\n";
       // --budget's 2 passes, and 4 for comparison (docs/budget-model.md).
       for (std::size_t n : {std::size_t(pilot), std::size_t(budget_model::kVslPilotPasses), std::size_t(4)})
