@@ -187,6 +187,10 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   add("pt", pt, pt_pass, plan.pt_pass_variance, -1.0, 1.0);  // timed by its pilot
   if (ctx && plan.gpu_calibration_ns > 0.0) {
     const double threads = std::max(1u, std::thread::hardware_concurrency());
+    // A pilot whose renders agree exactly (or not finite) has measured no
+    // variance to scale: the V model then.
+    const bool use_vsl_pilot =
+        plan.vsl_pilot_passes > 0 && plan.vsl_pass_variance > 0.0 && std::isfinite(plan.vsl_pass_variance);
     for (const budget_model::VslPass& v : budget_model::kVslPasses) {
       RenderSettings s = base;
       s.method = Method::VslProgressive;
@@ -194,9 +198,8 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
       add(cat("vsl-progressive (", v.lights, " lights, ", v.rows, " rows, ", v.cols, " columns per pass)"), s,
           vsl_pass_seconds(v, pixels, double(scene.triangle_count()), threads, plan.gpu_calibration_ns,
                            plan.cpu_calibration_ns),
-          plan.vsl_pilot_passes > 0
-              ? v.relmse_pilot_scale * plan.vsl_pass_variance
-              : v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent),
+          use_vsl_pilot ? v.relmse_pilot_scale * plan.vsl_pass_variance
+                        : v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent),
           budget_model::kPassExponent, 1.3);
     }
   }
