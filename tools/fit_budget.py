@@ -20,8 +20,8 @@ scene's one-pass path-traced relMSE (which --budget's pilot measures; taken
 from the longest path-traced runs, relMSE n / (1 + n / 4096), since one
 pass's relMSE is heavy-tailed), fitted in log-log over the scenes, and
 checked scene by scene against the fit to the other scenes. Where the
-budget has a GPU, the VSL pilot (vsl-budget-cost --pilot) sets one pass's
-relMSE to p_c P instead, P the pilot's relative pass variance: p_c fitted to the
+budget affords the VSL pilot (vsl-budget-cost --pilot), one pass's relMSE
+is p_c P instead, P the pilot's relative pass variance: p_c fitted to the
 log-mean of the pilot's 2-pass estimates (what --budget measures), checked
 held out the same way, and against each single estimate (what one run
 sees); the pass exponent k is the mean over scenes and configurations of the
@@ -280,10 +280,10 @@ def main():
                   "predicted (above 1: the model under-predicts). This is what a scene outside the sweep can expect.", "",
                   ] + held_out_table(per_v, loo_v)
         lines += ["", "### With the VSL pilot", "",
-                  "--budget renders two small independent VSL images (budget_model.h: about 1,024 pixels, "
-                  "250 lights, 30 rows and columns, 128^2 shadow maps; the first also builds the pipelines) and "
-                  "measures P, their relative pass variance (the path tracer's pilot's measure). One pass's relMSE "
-                  "is then p_c P (a_c V^b where P is 0). P per scene, "
+                  "Where the budget affords it (budget_model.h: from "
+                  "kVslPilotMinSeconds on), --budget renders small independent VSL images (about 1,024 pixels, "
+                  "1,000 lights, 100 rows and columns, 128^2 shadow maps) and measures P, their relative pass "
+                  "variance (the path tracer's pilot's measure). One pass's relMSE is then p_c P. P per scene, "
                   "the log-mean of `vsl-budget-cost SCENE --pilot 16`'s eight 2-pass estimates (their range in "
                   "brackets): " + ", ".join(f"{s_} {p_pilot[s_]:.4f} ({min(pilot[s_][2]):.4f}-{max(pilot[s_][2]):.4f})"
                                             for s_ in scenes) + ".", "",

@@ -34,7 +34,7 @@ double vsl_pass_seconds(const budget_model::VslPass& v, double pixels, double tr
 
 }  // namespace
 
-RenderSettings vsl_pilot_settings(const RenderSettings& base, int k) {
+std::vector<Image> vsl_pilot_images(Renderer& renderer, const RenderSettings& base, int passes) {
   using namespace budget_model;
   RenderSettings p = base;
   p.method = Method::Vsl;
@@ -46,13 +46,11 @@ RenderSettings vsl_pilot_settings(const RenderSettings& base, int k) {
   p.spp = 1;
   p.time_limit = 0.0, p.checkpoint = 0;
   p.quiet = true;
-  p.seed = base.seed + 104729u * std::uint64_t(k + 1);
-  return p;
-}
-
-std::vector<Image> vsl_pilot_images(Renderer& renderer, const RenderSettings& base, int passes) {
   std::vector<Image> images;
-  for (int k = 0; k < passes; ++k) images.push_back(renderer.render(vsl_pilot_settings(base, k)).image);
+  for (int k = 0; k < passes; ++k) {
+    p.seed = base.seed + 104729u * std::uint64_t(k + 1);
+    images.push_back(renderer.render(p).image);
+  }
   return images;
 }
 
@@ -142,19 +140,24 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   plan.pt_pilot_seconds = since(t_pilot);
 
   if (ctx) {
-    // The VSL pilot. Its first render also compiles the pipelines a first
-    // pass would, so that the model's steady-state pass time holds from the
-    // first pass on: timed apart as the warm-up.
-    std::vector<Image> images;
     const auto t_warm = Clock::now();
-    images.push_back(renderer.render(vsl_pilot_settings(base, 0)).image);
+    // A tiny VSL render compiles the pipelines a first pass would, so the
+    // model's steady-state pass time holds from the first pass on.
+    RenderSettings warm = base;
+    warm.method = Method::Vsl;
+    warm.width = warm.height = 8;
+    warm.lights = 64, warm.rows = 8, warm.cols = 8;
+    warm.spp = 1, warm.quiet = true;
+    renderer.render(warm);
     plan.warmup_seconds = since(t_warm);
-    const auto t_vsl = Clock::now();
-    for (int k = 1; k < budget_model::kVslPilotPasses; ++k)
-      images.push_back(renderer.render(vsl_pilot_settings(base, k)).image);
-    plan.vsl_pilot_passes = budget_model::kVslPilotPasses;
-    plan.vsl_pass_variance = relative_pass_variance(images);
-    plan.vsl_pilot_seconds = since(t_vsl);
+    // The VSL pilot, where the budget affords it (after the warm-up, so that
+    // it does not pay for compiling).
+    if (seconds >= budget_model::kVslPilotMinSeconds) {
+      const auto t_vsl = Clock::now();
+      plan.vsl_pilot_passes = budget_model::kVslPilotPasses;
+      plan.vsl_pass_variance = vsl_pilot_variance(renderer, base, plan.vsl_pilot_passes);
+      plan.vsl_pilot_seconds = since(t_vsl);
+    }
   }
   plan.pilot_seconds = since(t0);
   const double left = seconds - plan.pilot_seconds;

@@ -14,12 +14,12 @@
 //    triangles and lights.
 //  - Error. The path tracer: the pilot's per-pixel variance over
 //    (mean^2 + 0.01), V, divided by the passes. Progressive VSL: one pass's
-//    relMSE p_c P, P the same measure over a VSL pilot's small renders
-//    (budget_model.h); where they measured no variance, a_c V^b (a scene
-//    hard for the path tracer is harder for VSL too, less so); times
+//    relMSE p_c P, P the same measure over a VSL pilot's small renders,
+//    where the budget affords them (budget_model.h); otherwise a_c V^b (a
+//    scene hard for the path tracer is harder for VSL too, less so); times
 //    passes^k. p_c, a_c, b and k fitted to the sweeps.
-// The VSL pilot's first render also compiles the VSL pipelines, so that a
-// first pass costs what the model says. The chosen candidate runs with
+// Planning also compiles the VSL pipelines (a tiny render), so that a first
+// pass costs what the model says. The chosen candidate runs with
 // time_limit_fits: it stops before a pass that would end past the budget.
 #pragma once
 
@@ -45,12 +45,12 @@ struct BudgetPlan {
   std::vector<BudgetCandidate> candidates;
   int chosen = 0;
   double pilot_seconds = 0;      // spent planning (pilot, calibrations, pipelines)
-  // Its parts: the two calibrations, the path tracer's pilot, the VSL
-  // pilot's first render, which also builds the pipelines, and its others
-  // (--stats: budget.planning).
+  // Its parts: the two calibrations, the path tracer's pilot, the tiny VSL
+  // render that builds the pipelines and the VSL pilot (--stats:
+  // budget.planning).
   double calibration_seconds = 0, pt_pilot_seconds = 0, warmup_seconds = 0, vsl_pilot_seconds = 0;
   double pt_pass_variance = 0;   // the pilot's relMSE of one path-traced pass
-  int vsl_pilot_passes = 0;      // 0: no GPU, no VSL pilot
+  int vsl_pilot_passes = 0;      // 0: the budget did not afford the VSL pilot
   double vsl_pass_variance = 0;  // the VSL pilot's P (vsl_pilot_variance)
   double gpu_calibration_ns = 0, cpu_calibration_ns = 0;
 };
@@ -69,9 +69,8 @@ double relative_pass_variance(const std::vector<Image>& passes);
 // renders of budget_model's pilot settings (about kVslPilotPixels, base's
 // aspect and scene settings), seeded apart from base's own passes.
 double vsl_pilot_variance(Renderer& renderer, const RenderSettings& base, int passes);
-// Its renders, and the settings of the k-th.
+// Its renders.
 std::vector<Image> vsl_pilot_images(Renderer& renderer, const RenderSettings& base, int passes);
-RenderSettings vsl_pilot_settings(const RenderSettings& base, int k);
 
 // One line for stderr: the choice and every candidate's prediction.
 std::string describe(const BudgetPlan& plan);

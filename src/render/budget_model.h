@@ -14,7 +14,7 @@ namespace vsl::budget_model {
 
 // Progressive VSL's per-pass configurations. One pass's relMSE on a scene
 // is relmse_pilot_scale * P, P the VSL pilot's relative pass variance
-// (below); where the pilot measured none, relmse_scale *
+// (below), where the budget affords the pilot; otherwise relmse_scale *
 // V^kPtVarianceExponent, V the path tracer's one-pass relMSE (its pilot's
 // estimate). Both fitted over the sweeps' scenes. Its columns cost
 // gpu_per_pixel_column GPU samples per (pixel, column): per configuration,
@@ -28,28 +28,28 @@ struct VslPass {
   double gpu_per_pixel_column;
 };
 inline constexpr VslPass kVslPasses[] = {
-    {1000, 300, 100, 0.006428, 0.9456, 8.625},
-    {2500, 300, 300, 0.003908, 0.5749, 7.8},
-    {10000, 300, 300, 0.003098, 0.4557, 5.864},
-    {10000, 300, 1000, 0.002243, 0.33, 6.346},
-    {40000, 300, 1000, 0.002486, 0.3657, 5.679},
+    {1000, 300, 100, 0.006428, 2.192, 8.625},
+    {2500, 300, 300, 0.003908, 1.333, 7.8},
+    {10000, 300, 300, 0.003098, 1.057, 5.864},
+    {10000, 300, 1000, 0.002243, 0.765, 6.346},
+    {40000, 300, 1000, 0.002486, 0.8479, 5.679},
 };
 
 // The VSL pilot: kVslPilotPasses small independent VSL renders of about
 // kVslPilotPixels (the image's aspect), whose per-pixel variance between
-// them measures how hard the scene is for VSL itself; the first also builds
-// the pipelines a first pass needs. Held out scene by scene it predicts one
-// pass's relMSE within 1.90x (rms, one run's estimate), where V gives 2.59x
-// (docs/budget-model.md: the kitchen 0.20x, the gallery 2.5x). Measured
-// alternatives (vsl-budget-cost --pilot with these constants changed; one
-// run's 2-pass estimate, held out): 1,000 lights, 100 rows and columns
-// 1.96x at 0.1-0.4 s a render; 250 lights with 30 rows and columns 1.90x
-// at about a third of that; at 256 pixels 2.04x; with 64^2 shadow maps
-// 1.93x; 100 lights with 20 rows and columns 2.26x. Four passes instead of
-// two: no better.
+// them measures how hard the scene is for VSL itself. Held out scene by
+// scene it predicts one pass's relMSE within 1.96x (rms), where V gives
+// 2.59x (docs/budget-model.md: the kitchen 0.20x, the gallery 2.5x). It
+// costs 0.1-0.4 s a pass, so it runs from kVslPilotMinSeconds on. Run from
+// 6 s, the check (docs/budget.md) found 17 of 18 runs at 30 s within noise
+// of the best (11 in the run before, without it), but 9 of 18 at 8 s (11
+// before), where it took up to a tenth of the budget and the hall's one
+// pass then ended at 1.11 T. Four passes would give 1.81x: not worth the
+// hall's 0.8 s more.
 inline constexpr double kVslPilotPixels = 1024;
-inline constexpr std::uint64_t kVslPilotLights = 250;
-inline constexpr int kVslPilotRows = 30, kVslPilotCols = 30, kVslPilotShadowRes = 128;
+inline constexpr std::uint64_t kVslPilotLights = 1000;
+inline constexpr int kVslPilotRows = 100, kVslPilotCols = 100, kVslPilotShadowRes = 128;
+inline constexpr double kVslPilotMinSeconds = 15;
 inline constexpr int kVslPilotPasses = 2;
 inline constexpr double kPtVarianceExponent = 0.558;
 // relMSE of the running mean ~ passes^kPassExponent.

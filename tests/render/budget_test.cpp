@@ -82,8 +82,12 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
   RenderSettings s;
   s.width = s.height = 64;
   s.quiet = true;
-  for (double seconds : {3.0, 8.0}) {  // planning takes about 0.4 s here, 0.8 s sanitized
+  // Planning takes about 0.3 s here (0.6 s sanitized), and 0.3 s more with
+  // the VSL pilot, which 20 s affords and 3 s does not. Nothing is rendered
+  // beyond the pilots.
+  for (double seconds : {3.0, 20.0}) {
     const BudgetPlan plan = plan_budget(renderer, ctx.get(), scene, s, seconds);
+    const bool vsl_pilot = seconds >= budget_model::kVslPilotMinSeconds;
     ASSERT_GE(plan.candidates.size(), 2u);
     EXPECT_GT(plan.pt_pass_variance, 0.0);
     EXPECT_GT(plan.gpu_calibration_ns, 0.0);
@@ -94,10 +98,9 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
     EXPECT_GT(plan.calibration_seconds, 0.0);
     EXPECT_GT(plan.pt_pilot_seconds, 0.0);
     EXPECT_GT(plan.warmup_seconds, 0.0);
-    EXPECT_EQ(plan.vsl_pilot_passes, budget_model::kVslPilotPasses);
-    EXPECT_GT(plan.vsl_pilot_seconds, 0.0);
-    const bool vsl_pilot = plan.vsl_pass_variance > 0.0;
-    EXPECT_TRUE(vsl_pilot);
+    EXPECT_EQ(plan.vsl_pilot_passes, vsl_pilot ? budget_model::kVslPilotPasses : 0);
+    EXPECT_EQ(plan.vsl_pilot_seconds > 0.0, vsl_pilot);
+    EXPECT_EQ(plan.vsl_pass_variance > 0.0, vsl_pilot);
     EXPECT_NEAR(plan.calibration_seconds + plan.pt_pilot_seconds + plan.warmup_seconds + plan.vsl_pilot_seconds,
                 plan.pilot_seconds, 1e-3);
     double best = std::numeric_limits<double>::infinity();
@@ -115,8 +118,8 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
     const BudgetCandidate& pt = plan.candidates[0];
     EXPECT_EQ(pt.settings.method, Method::Pt);
     EXPECT_NEAR(pt.relmse, plan.pt_pass_variance / pt.passes, 1e-12);
-    // Each VSL configuration's: p_c P from the VSL pilot (a_c V^b where it
-    // measured no variance), times its passes^k.
+    // Each VSL configuration's: p_c P with the VSL pilot, a_c V^b without,
+    // times its passes^k.
     ASSERT_EQ(plan.candidates.size(), 1 + std::size(budget_model::kVslPasses));
     for (std::size_t i = 0; i < std::size(budget_model::kVslPasses); ++i) {
       const budget_model::VslPass& v = budget_model::kVslPasses[i];
