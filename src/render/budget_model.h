@@ -45,7 +45,11 @@ inline constexpr VslPass kVslPasses[] = {
 // of the best (11 in the run before, without it), but 9 of 18 at 8 s (11
 // before), where it took up to a tenth of the budget and the hall's one
 // pass then ended at 1.11 T. Four passes would give 1.81x: not worth the
-// hall's 0.8 s more.
+// hall's 0.8 s more. A cheaper pilot at every budget (250 lights, 30 rows
+// and columns, 1.90x held out; its first render the warm-up) was measured
+// and not kept: 26 of 54 within noise, and the tableau at 30 s took VSL in
+// every seed (250 lights do not show its 10k-light passes' heavy tail);
+// the hall's 2 s planning grew from 0.59 to 0.81 s and its runs to 1.16 T.
 inline constexpr double kVslPilotPixels = 1024;
 inline constexpr std::uint64_t kVslPilotLights = 1000;
 inline constexpr int kVslPilotRows = 100, kVslPilotCols = 100, kVslPilotShadowRes = 128;
