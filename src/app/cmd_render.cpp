@@ -237,6 +237,7 @@ int cmd_render(const Options& o) {
         cands.push_back({{"name", c.name},
                          {"pass_seconds", c.pass_seconds},
                          {"pass_margin", c.pass_margin},
+                         {"single_margin", c.single_margin},
                          {"passes", c.passes},
                          {"relmse", std::isfinite(c.relmse) ? nlohmann::json(c.relmse) : nlohmann::json(nullptr)}});
       j["budget"] = {{"seconds", o.budget},

@@ -168,8 +168,12 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   // passes measure 0.7x to 2.3x their prediction, median 1.03x (the hall the
   // most: docs/budget-model.md); planned at its prediction, a choice of two
   // passes ran one and lost to a single pass of four times the lights.
+  // single: the margin of a plan of one pass, which cannot stop early if it
+  // runs long (the hall at 32x32 chose one 2,500-light pass with 1.33x its
+  // prediction left and ended at 1.11 T); later passes are dropped when the
+  // last one ran long (time_limit_fits).
   auto add = [&](std::string name, RenderSettings s, double pass_seconds, double relmse_one_pass, double exponent,
-                 double margin) {
+                 double margin, double single) {
     BudgetCandidate c;
     c.name = std::move(name);
     s.spp = kUnbounded;
@@ -178,13 +182,14 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
     c.settings = s;
     c.pass_seconds = pass_seconds;
     c.pass_margin = margin;
-    c.passes = std::floor(left / (margin * pass_seconds));
+    c.single_margin = single;
+    c.passes = left >= single * pass_seconds ? std::floor(left / (margin * pass_seconds)) : 0.0;
     c.relmse = c.passes >= 1.0 ? relmse_one_pass * std::pow(c.passes, exponent) : std::numeric_limits<double>::infinity();
     plan.candidates.push_back(c);
   };
   RenderSettings pt = base;
   pt.method = Method::Pt;
-  add("pt", pt, pt_pass, plan.pt_pass_variance, -1.0, 1.0);  // timed by its pilot
+  add("pt", pt, pt_pass, plan.pt_pass_variance, -1.0, 1.0, 1.0);  // timed by its pilot
   if (ctx && plan.gpu_calibration_ns > 0.0) {
     const double threads = std::max(1u, std::thread::hardware_concurrency());
     // A pilot whose renders agree exactly (or not finite) has measured no
@@ -200,7 +205,7 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
                            plan.cpu_calibration_ns),
           use_vsl_pilot ? v.relmse_pilot_scale * plan.vsl_pass_variance
                         : v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent),
-          budget_model::kPassExponent, 1.3);
+          budget_model::kPassExponent, 1.3, 1.6);
     }
   }
   for (std::size_t i = 1; i < plan.candidates.size(); ++i)

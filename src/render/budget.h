@@ -35,7 +35,8 @@ struct BudgetCandidate {
   std::string name;          // "pt", "vsl-progressive 2500 lights, 300 rows, 300 cols"
   RenderSettings settings;   // what it would run (spp: as many passes as fit)
   double pass_seconds = 0;   // predicted
-  double pass_margin = 1;    // a pass is planned at pass_seconds times this
+  double pass_margin = 1;    // a pass is planned at pass_seconds times this,
+  double single_margin = 1;  // and a plan of one pass at this (no later pass to drop)
   double passes = 0;         // that fit in the budget left so planned
   double relmse = 0;         // predicted after them; +inf where not one pass fits
 };

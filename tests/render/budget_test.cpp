@@ -107,7 +107,12 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
     for (const BudgetCandidate& c : plan.candidates) {
       EXPECT_GT(c.pass_seconds, 0.0) << c.name;
       EXPECT_GE(c.pass_margin, 1.0) << c.name;
-      EXPECT_EQ(c.passes, std::floor((seconds - plan.pilot_seconds) / (c.pass_margin * c.pass_seconds))) << c.name;
+      EXPECT_GE(c.single_margin, c.pass_margin) << c.name;
+      const double left = seconds - plan.pilot_seconds;
+      EXPECT_EQ(c.passes, left >= c.single_margin * c.pass_seconds
+                              ? std::floor(left / (c.pass_margin * c.pass_seconds))
+                              : 0.0)
+          << c.name;
       EXPECT_EQ(std::isfinite(c.relmse), c.passes >= 1.0) << c.name;
       EXPECT_TRUE(c.settings.time_limit_fits);
       best = std::min(best, c.relmse);
