@@ -32,20 +32,28 @@ double vsl_pass_seconds(const budget_model::VslPass& v, double pixels, double tr
   return 1e-9 * (gpu_ns * gpu + cpu_ns * cpu / threads);
 }
 
+// One independent pass of a pilot: base's scene settings, one sample, no
+// time limit or checkpoints, quiet (the caller sets the seed).
+RenderSettings pilot_pass(const RenderSettings& base, Method method, int width, int height) {
+  RenderSettings p = base;
+  p.method = method;
+  p.width = width, p.height = height;
+  p.spp = 1;
+  p.time_limit = 0.0, p.checkpoint = 0;
+  p.quiet = true;
+  return p;
+}
+
 }  // namespace
 
 std::vector<Image> vsl_pilot_images(Renderer& renderer, const RenderSettings& base, int passes) {
   using namespace budget_model;
-  RenderSettings p = base;
-  p.method = Method::Vsl;
   const double aspect = double(base.width) / double(base.height);
-  p.width = std::clamp(int(std::lround(std::sqrt(kVslPilotPixels * aspect))), 1, base.width);
-  p.height = std::clamp(int(std::lround(std::sqrt(kVslPilotPixels / aspect))), 1, base.height);
+  RenderSettings p =
+      pilot_pass(base, Method::Vsl, std::clamp(int(std::lround(std::sqrt(kVslPilotPixels * aspect))), 1, base.width),
+                 std::clamp(int(std::lround(std::sqrt(kVslPilotPixels / aspect))), 1, base.height));
   p.lights = kVslPilotLights, p.rows = kVslPilotRows, p.cols = kVslPilotCols;
   p.light_shadow_resolution = kVslPilotShadowRes;
-  p.spp = 1;
-  p.time_limit = 0.0, p.checkpoint = 0;
-  p.quiet = true;
   std::vector<Image> images;
   for (int k = 0; k < passes; ++k) {
     p.seed = base.seed + 104729u * std::uint64_t(k + 1);
@@ -116,15 +124,10 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   // The path tracer's pilot: independent one-pass images at a quarter of the
   // resolution per side; the first also builds the BVH, so it is not timed.
   const auto t_pilot = Clock::now();
-  RenderSettings pilot = base;
-  pilot.method = Method::Pt;
   // At least 16 pixels a side: at 32x32 an 8x8 pilot's V and pass time
   // flipped the hall's 2 s choice between pt and VSL from run to run.
-  pilot.width = std::max(std::min(16, base.width), base.width / 4);
-  pilot.height = std::max(std::min(16, base.height), base.height / 4);
-  pilot.spp = 1;
-  pilot.time_limit = 0.0, pilot.checkpoint = 0;
-  pilot.quiet = true;
+  RenderSettings pilot = pilot_pass(base, Method::Pt, std::max(std::min(16, base.width), base.width / 4),
+                                    std::max(std::min(16, base.height), base.height / 4));
   std::vector<Image> passes;
   std::vector<double> times;
   for (int k = 0; k < kPilotPasses; ++k) {
