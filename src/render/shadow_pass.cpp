@@ -41,13 +41,7 @@ GraphicsDesc shadow_graphics_desc(VkShaderModule vert, VkPipelineLayout layout, 
 ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution, uint32_t layers,
                        VkBuffer lights, VkBuffer views)
     : scene_(&scene), resolution_(resolution), ctx_(&ctx) {
-  ImageDesc d;
-  d.format = VK_FORMAT_D32_SFLOAT;
-  d.width = d.height = resolution;
-  d.layers = layers;
-  d.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
-  d.view_type = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
-  maps_ = Image2D(ctx, d);
+  maps_ = acquire_shadow_maps(ctx, resolution, layers);
 
   sampler_ = make_compare_sampler(ctx, VK_COMPARE_OP_GREATER_OR_EQUAL);  // reversed depth (shared/shadow.h)
 
@@ -71,7 +65,7 @@ ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution,
     c->pipeline = make_graphics_pipeline(ctx, shadow_graphics_desc(vert, c->layout, c->pass));
     return c;
   }));
-  framebuffer_ = make_framebuffer(ctx, compiled_->pass, {maps_.view()}, resolution, resolution, layers);
+  framebuffer_ = make_framebuffer(ctx, compiled_->pass, {maps_->view()}, resolution, resolution, layers);
   pool_ = make_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}}, 1);
   set_ = allocate_set(ctx, pool_, compiled_->set_layout);
   DescriptorWriter(set_)

@@ -15,6 +15,7 @@
 #include "gpu/resources.h"
 #include "render/lights.h"
 #include "render/scene_gpu.h"
+#include "render/shadow_maps.h"
 
 namespace vsl {
 
@@ -33,14 +34,14 @@ class ShadowPass {
   void record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count);
   // Triangles the last record() drew, summed over its views.
   std::uint64_t triangles_drawn() const { return triangles_drawn_; }
-  const Image2D& maps() const { return maps_; }
+  const Image2D& maps() const { return *maps_; }
   VkSampler compare_sampler() const { return sampler_; }
   uint32_t resolution() const { return resolution_; }
 
  private:
   const SceneGpu* scene_;
   uint32_t resolution_;
-  Image2D maps_;
+  ShadowMaps maps_;
   Sampler sampler_;
   struct Compiled {  // shared by every shadow pass of a Context
     RenderPass pass;
