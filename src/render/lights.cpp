@@ -30,8 +30,6 @@ int views_of(const GpuLight& light) {
   return kind == LIGHT_DIRECTIONAL ? 1 : (kind == LIGHT_HEMI ? 5 : 6);
 }
 
-int layers_of(const GpuLight& light) { return int(light.position.w) == LIGHT_DIRECTIONAL ? 1 : 6; }
-
 std::vector<GpuLight> build_direct_lights(const Scene& scene, int area_samples, int env_samples, std::uint64_t seed) {
   std::vector<GpuLight> out;
   for (const PunctualLight& pl : scene.lights) {
@@ -127,15 +125,14 @@ std::vector<LightBatch> make_batches(std::vector<GpuLight>& lights, std::uint32_
   std::uint32_t layer = 0;
   for (std::uint32_t i = 0; i < lights.size(); ++i) {
     const std::uint32_t nv = std::uint32_t(views_of(lights[i]));
-    const std::uint32_t nl = std::uint32_t(layers_of(lights[i]));
-    if (layer + nl > max_layers || cur.light_count >= max_lights) {
+    if (layer + nv > max_layers || cur.light_count >= max_lights) {
       batches.push_back(cur);
       cur = LightBatch{i, 0, std::uint32_t(views.size()), 0};
       layer = 0;
     }
     lights[i].shadow.x = float(layer);
     for (std::uint32_t f = 0; f < nv; ++f) views.push_back({i, f, layer + f, 0});
-    layer += nl;
+    layer += nv;
     cur.light_count++;
     cur.view_count += nv;
     cur.layer_count = layer;

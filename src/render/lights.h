@@ -31,21 +31,16 @@ float shadow_radius(const Scene& scene);
 // projection has no far plane, shared/shadow.h).
 void cube_range(const Scene& scene, const glm::vec3& p, GpuLight& L);
 
-// Views each light needs: 6 cube faces, 5 for a hemicube, or 1 orthographic map.
+// Views each light needs, one array layer each: 6 cube faces, 5 for a
+// hemicube (faces 0-4; its back face 5 has no layer), or 1 orthographic map.
 int views_of(const GpuLight& light);
-// Array layers each light occupies: a hemicube keeps the cube's 6 (its
-// back layer is never rendered nor read), so every cube starts on a
-// multiple of 6. With a stride of 5, lavapipe 22.3 returned wrong depths for
-// every hemicube but the first of a batch (ManyLight.GpuColumnsMatchCpu-
-// Evaluation catches it); the cause is not understood yet.
-int layers_of(const GpuLight& light);
 
 struct LightBatch {
   std::uint32_t first_light = 0;
   std::uint32_t light_count = 0;
   std::uint32_t first_view = 0;
   std::uint32_t view_count = 0;
-  std::uint32_t layer_count = 0;  // array layers the batch uses
+  std::uint32_t layer_count = 0;  // array layers the batch uses (= view_count)
 };
 
 // Groups lights into batches of at most `max_layers` views and `max_lights`

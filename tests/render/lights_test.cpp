@@ -72,19 +72,27 @@ TEST(DirectLights, BatchesCoverEveryViewOnce) {
   std::vector<GpuLight> lights(10);
   for (auto& l : lights) l.position.w = float(LIGHT_POINT);
   lights[3].position.w = float(LIGHT_DIRECTIONAL);
+  lights[5].position.w = lights[6].position.w = float(LIGHT_HEMI);
   std::vector<GpuShadowView> views;
   const auto batches = make_batches(lights, 20, views);
-  EXPECT_EQ(views.size(), 9u * 6u + 1u);
+  EXPECT_EQ(views.size(), 7u * 6u + 2u * 5u + 1u);
   std::size_t covered = 0;
   for (const LightBatch& b : batches) {
     EXPECT_LE(b.view_count, 20u);
+    // One layer per view, packed: a hemicube's back face takes none.
+    EXPECT_EQ(b.layer_count, b.view_count);
+    std::vector<bool> used(b.layer_count, false);
     covered += b.light_count;
     for (uint32_t v = b.first_view; v < b.first_view + b.view_count; ++v) {
       const GpuShadowView& view = views[v];
       EXPECT_GE(view.light, b.first_light);
       EXPECT_LT(view.light, b.first_light + b.light_count);
       EXPECT_EQ(view.layer, uint32_t(lights[view.light].shadow.x) + view.face);
-      EXPECT_LT(view.layer, 20u);
+      EXPECT_LT(view.layer, b.layer_count);
+      if (view.layer < b.layer_count) {
+        EXPECT_FALSE(used[view.layer]) << "layer " << view.layer << " twice";
+        used[view.layer] = true;
+      }
     }
   }
   EXPECT_EQ(covered, lights.size());
