@@ -54,7 +54,7 @@ Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, Gbuf
                            VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
       }
       timer.begin(cb, "shadow_maps");
-      shadow.record(cb, batch.first_view, batch.view_count);
+      shadow.record(cb, batch.first_view, batch.view_count, batch.layer_count);
       timer.end(cb);
       for (int sample = 0; sample < s.spp; ++sample) {
         timer.begin(cb, "gbuffer");

@@ -108,7 +108,7 @@ ReducedMatrix rows_on_gpu(Context& ctx, const Scene& scene, const SceneGpu& gpu_
       rp.first_row = b * batch_rows;
       const uint32_t n_rows = std::min(batch_rows, R - rp.first_row);
       timer.begin(cb, "rows");
-      row_shadow.record(cb, rp.first_row * 6, n_rows * 6);
+      row_shadow.record(cb, rp.first_row * 6, n_rows * 6, n_rows * 6);
       eval.dispatch(cb, &rp, (N + CONFIG_ITEM_GROUP - 1) / CONFIG_ITEM_GROUP, n_rows);
       timer.end(cb);
       // The next batch's shadow pass overwrites the maps this one read.

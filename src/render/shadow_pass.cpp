@@ -2,6 +2,7 @@
 
 #include <cstddef>
 
+#include "core/error.h"
 #include "gpu/check.h"
 #include "gpu/context.h"
 #include "gpu/pipeline.h"
@@ -65,7 +66,7 @@ ShadowPass::ShadowPass(Context& ctx, const SceneGpu& scene, uint32_t resolution,
     c->pipeline = make_graphics_pipeline(ctx, shadow_graphics_desc(vert, c->layout, c->pass));
     return c;
   }));
-  framebuffer_ = make_framebuffer(ctx, compiled_->pass, {maps_->view()}, resolution, resolution, layers);
+  layers_ = layers;
   pool_ = make_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}}, 1);
   set_ = allocate_set(ctx, pool_, compiled_->set_layout);
   DescriptorWriter(set_)
@@ -105,10 +106,19 @@ struct Run {
 
 }  // namespace
 
-void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count) {
+void ShadowPass::record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count, uint32_t layers) {
+  if (layers < 1 || layers > layers_) fail("shadow pass: ", layers, " layers asked of an array of ", layers_);
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  for (const auto& [n, fb] : framebuffers_)
+    if (n == layers) framebuffer = fb;
+  if (!framebuffer) {
+    framebuffers_.emplace_back(layers, make_framebuffer(*ctx_, compiled_->pass, {maps_->view()}, resolution_,
+                                                        resolution_, layers));
+    framebuffer = framebuffers_.back().second;
+  }
   VkClearValue clear{};
   clear.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
-  begin_pass(cb, compiled_->pass, framebuffer_, resolution_, resolution_, {clear});
+  begin_pass(cb, compiled_->pass, framebuffer, resolution_, resolution_, {clear});
   const Scene& scene = scene_->scene();
   const std::vector<Primitive>& prims = scene_->shadow_primitives();
   triangles_drawn_ = 0;

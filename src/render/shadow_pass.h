@@ -28,10 +28,11 @@ class ShadowPass {
   // Culls the scene's clusters per view from here on (render/shadow_clusters.h):
   // host copies of the buffers' lights and views.
   void cull_with(std::vector<GpuLight> lights, std::vector<GpuShadowView> views);
-  // Draws views [first_view, first_view + view_count). With culling, the
-  // draw commands live in one buffer until the next record(): submit and
-  // wait in between (every caller does).
-  void record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count);
+  // Draws views [first_view, first_view + view_count), which use array
+  // layers [0, layers): only those are cleared. With culling, the draw
+  // commands live in one buffer until the next record(): submit and wait in
+  // between (every caller does).
+  void record(VkCommandBuffer cb, uint32_t first_view, uint32_t view_count, uint32_t layers);
   // Triangles the last record() drew, summed over its views.
   std::uint64_t triangles_drawn() const { return triangles_drawn_; }
   const Image2D& maps() const { return *maps_; }
@@ -50,7 +51,9 @@ class ShadowPass {
     PipelineHandle pipeline;
   };
   std::shared_ptr<Compiled> compiled_;
-  Framebuffer framebuffer_;
+  uint32_t layers_;
+  // One per layer count a record() has used: a batch clears only its layers.
+  std::vector<std::pair<uint32_t, Framebuffer>> framebuffers_;
   DescriptorPool pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   bool cutouts_ = false;
