@@ -43,8 +43,8 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATHS /usr/include/stb REQUIRED)
 
-include(third_party/shaders.cmake)
-include(third_party/version.cmake)
+include(cmake/shaders.cmake)
+include(cmake/version.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(src)
