@@ -28,11 +28,11 @@ struct VslPass {
   double gpu_per_pixel_column;
 };
 inline constexpr VslPass kVslPasses[] = {
-    {1000, 300, 100, 0.006428, 2.192, 8.625},
-    {2500, 300, 300, 0.003908, 1.333, 7.8},
-    {10000, 300, 300, 0.003098, 1.057, 5.864},
-    {10000, 300, 1000, 0.002243, 0.765, 6.346},
-    {40000, 300, 1000, 0.002486, 0.8479, 5.679},
+    {1000, 300, 100, 0.006428, 2.192, 7.039},
+    {2500, 300, 300, 0.003908, 1.333, 7.774},
+    {10000, 300, 300, 0.003098, 1.057, 6.837},
+    {10000, 300, 1000, 0.002243, 0.765, 6.05},
+    {40000, 300, 1000, 0.002486, 0.8479, 6.07},
 };
 
 // The VSL pilot: kVslPilotPasses small independent VSL renders of about
@@ -62,11 +62,11 @@ inline constexpr double kPassExponent = -0.225;
 // A VSL pass's cost (beside each configuration's per-(pixel, column) one).
 // No per-light term: every configuration has 300 rows, so the fit cannot
 // tell tracing and sizing a light from its rows.
-inline constexpr double kGpuFixed = 0;               // GPU samples per pass
-inline constexpr double kGpuPerColumn = 1.647e+05;   // per shadow-mapped column: its cube map
-inline constexpr double kGpuPerColumnView = 1.198e+04;  // per column, times triangles^kTriangleExponent
+inline constexpr double kGpuFixed = 2.068e+06;       // GPU samples per pass
+inline constexpr double kGpuPerColumn = 2.075e+05;   // per shadow-mapped column: its cube map
+inline constexpr double kGpuPerColumnView = 1.755e+04;  // per column, times triangles^kTriangleExponent
 inline constexpr double kTriangleExponent = 0.3;     // vsl bench's scale/ cases: culled, simplified
-inline constexpr double kCpuFixed = 8.024e+06;       // CPU samples per pass, per thread
-inline constexpr double kCpuPerRowLight = 12.92;     // one (row, light) of the reduced matrix, with its light
+inline constexpr double kCpuFixed = 0;               // CPU samples per pass, per thread
+inline constexpr double kCpuPerRowLight = 7.446;     // one (row, light) of the reduced matrix, with its light
 
 }  // namespace vsl::budget_model
