@@ -6,20 +6,13 @@ namespace vsl {
 
 void ShadowMapReturn::operator()(Image2D* image) const {
   std::unique_ptr<Image2D> owned(image);
-  if (std::shared_ptr<ShadowMapPool> p = pool.lock()) {
-    std::lock_guard<std::mutex> lock(p->mutex);
-    p->free = std::move(owned);  // frees the one it held, if any
-  }
+  if (std::shared_ptr<ShadowMapPool> p = pool.lock()) p->free = std::move(owned);  // frees the one it held, if any
 }
 
 ShadowMaps acquire_shadow_maps(Context& ctx, uint32_t resolution, uint32_t layers) {
   auto pool = std::static_pointer_cast<ShadowMapPool>(
       ctx.cached("shadow map pool", [] { return std::make_shared<ShadowMapPool>(); }));
-  std::unique_ptr<Image2D> image;
-  {
-    std::lock_guard<std::mutex> lock(pool->mutex);
-    image = std::move(pool->free);
-  }
+  std::unique_ptr<Image2D> image = std::move(pool->free);
   // A larger image serves too (the pass clears and draws only its layers),
   // but not one that holds more than twice the memory asked for.
   if (image && !(image->desc().width == resolution && image->desc().layers >= layers &&

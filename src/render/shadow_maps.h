@@ -9,7 +9,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <mutex>
 
 #include "gpu/resources.h"
 
@@ -17,8 +16,8 @@ namespace vsl {
 
 class Context;
 
+// A Context is used from one thread (as its command pool and cache are).
 struct ShadowMapPool {
-  std::mutex mutex;
   std::unique_ptr<Image2D> free;
 };
 
