@@ -7,8 +7,10 @@
 // nearly collinear). No reference and no error: time only.
 //
 //   vsl-budget-cost SCENE [--res N] [--passes P] [--out DIR]
-// writes DIR/cost-SCENE-N.csv, one row per pass; the first pass of each
-// configuration also builds what the Renderer keeps (fit_budget.py drops it).
+// writes DIR/cost-SCENE-N.csv, one row per pass, with the probe's seconds
+// per (row, light) that --budget measures before the passes; the first pass
+// of each configuration also builds what the Renderer keeps (fit_budget.py
+// drops it).
 //   vsl-budget-cost SCENE --pilot P [--out DIR]
 // writes DIR/pilot-SCENE.csv instead: the VSL pilot's P (render/budget.h,
 // vsl_pilot_variance) from all P passes, its expectation for the error
@@ -82,7 +84,7 @@ int main(int argc, char** argv) {
     }
 
     std::string csv = "scene,lights,rows,cols,pixels,triangles,pass,seconds,gpu_calibration_ns,cpu_calibration_ns,"
-                      "threads,device\n";
+                      "row_light_seconds,threads,device\n";
     for (const budget_model::VslPass& v : budget_model::kVslPasses) {
       // The units beside each configuration: the machine's speed drifts.
       const double gpu_ns = calibrate(ctx).ns_per_sample;
@@ -94,6 +96,8 @@ int main(int argc, char** argv) {
       rs.lights = v.lights, rs.rows = v.rows, rs.cols = v.cols;
       rs.spp = passes;
       Renderer renderer(&ctx, scene);
+      // As --budget plans: the probe times the rows and builds the pipelines.
+      const double row_light = probe_row_light_seconds(renderer, rs);
       using Clock = std::chrono::steady_clock;
       auto last = Clock::now();
       RenderHooks hooks;
@@ -104,7 +108,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s %dx%d: %llu lights, %d rows, %d cols, pass %d: %.3f s\n", stem.c_str(), res, res,
                      static_cast<unsigned long long>(v.lights), v.rows, v.cols, n, s);
         csv += cat(stem, ",", v.lights, ",", v.rows, ",", v.cols, ",", res * res, ",", scene.triangle_count(), ",", n,
-                   ",", s, ",", gpu_ns, ",", cpu_ns, ",", threads, ",\"", ctx.device_name(), "\"\n");
+                   ",", s, ",", gpu_ns, ",", cpu_ns, ",", row_light, ",", threads, ",\"", ctx.device_name(), "\"\n");
       };
       renderer.render(rs, hooks);
     }

@@ -29,7 +29,7 @@ if [ "$res" != 128 ]; then
 fi
 scenes=$(ls build/tradeoff/tradeoff-*.csv | sed 's|.*/tradeoff-||; s|\.csv$||')
 for s in $scenes; do
-  for r in 128 512; do
+  for r in 32 128 512; do
     [ -f "build/budget-cost/cost-$s-$r.csv" ] || build/vsl-budget-cost "$s" --res "$r" --out build/budget-cost
   done
   [ -f "build/budget-cost/pilot-$s.csv" ] || build/vsl-budget-cost "$s" --pilot 16 --out build/budget-cost

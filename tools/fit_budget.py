@@ -10,8 +10,11 @@ progressive passes of `vsl-budget-cost` (the model's own configurations,
 at two resolutions: at one, the per-(pixel, column) and per-column terms
 are nearly collinear):
     seconds * 1e9 = gpu_ns * (G0 + Gc[config] * pixels * cols + (Gk + Gv * triangles^0.3) * cols)
-                  + cpu_ns / threads * (C0 + Cr * rows * lights)
-a non-negative least-squares fit to each (scene, resolution,
+                  + cpu_ns / threads * C0
+                  + 1e9 * R[config] * row_light_seconds * rows * lights
+row_light_seconds the probe's (--budget's tiny first VSL render: its rows'
+host seconds per (row, light), the scene's own shading cost), R one scale
+per configuration (their lights' widths differ); a non-negative least-squares fit to each (scene, resolution,
 configuration)'s median pass (the first, which builds what the Renderer
 keeps, left out), weighted by 1 / time so that small passes count as much
 as large ones. Error: the one-pass relMSE of
@@ -95,6 +98,10 @@ def main():
         g = statistics.median(float(x["gpu_calibration_ns"]) for x in rs)
         c = statistics.median(float(x["cpu_calibration_ns"]) for x in rs) / float(rs[0]["threads"])
         tri = float(rs[0]["triangles"])
+        if "row_light_seconds" not in rs[0]:
+            sys.exit("fit_budget: the cost CSVs lack the probe's row_light_seconds; delete them and rerun "
+                     "bash tools/budget.sh")
+        rl = statistics.median(float(x["row_light_seconds"]) for x in rs) * 1e9
         t = statistics.median(float(x["seconds"]) for x in rs) * 1e9
         w = 1.0 / t
         ys.append(t * w)
@@ -103,18 +110,22 @@ def main():
         # iterations (cornell-glossy at 512x512: 2.5k lights, 300 columns
         # cost more than 10k, 300).
         per_config = [g * px * cols * (key[2:] == cfg) for cfg in CONFIGS]
-        # No per-pixel term apart from these (it is collinear with them), and
-        # no per-light one apart from the per-(row, light): every
-        # configuration has 300 rows.
-        feats.append([w * f for f in [g] + per_config + [g * cols, g * cols * tri ** TRI_EXP, c, c * nrows * lights]])
-        keys.append((key, t, g, c, px, tri))
+        # The rows: the probe's measure, one scale per configuration. No
+        # per-pixel term apart from these (it is collinear with them), and
+        # no per-light one apart from the rows': every configuration has 300.
+        per_rows = [rl * nrows * lights * (key[2:] == cfg) for cfg in CONFIGS]
+        feats.append([w * f for f in [g] + per_config + [g * cols, g * cols * tri ** TRI_EXP, c] + per_rows])
+        keys.append((key, t, g, c, px, tri, rl))
     x = nnls(np.array(feats), np.array(ys))
-    g0, gk, gv, c0, cr = x[0], *x[1 + len(CONFIGS):]
+    n_ = len(CONFIGS)
+    g0, gk, gv, c0 = x[0], *x[1 + n_:4 + n_]
     gc = {cfg: x[1 + i] for i, cfg in enumerate(CONFIGS)}
+    rsc = {cfg: x[4 + n_ + i] for i, cfg in enumerate(CONFIGS)}
 
-    def predict(g, c, px, tri, lights, nrows, cols):
-        return 1e-9 * (g * (g0 + gc[(lights, nrows, cols)] * px * cols + (gk + gv * tri ** TRI_EXP) * cols) +
-                       c * (c0 + cr * nrows * lights))
+    def predict(g, c, px, tri, rl, lights, nrows, cols):
+        cfg = (lights, nrows, cols)
+        return 1e-9 * (g * (g0 + gc[cfg] * px * cols + (gk + gv * tri ** TRI_EXP) * cols) + c * c0 +
+                       rsc[cfg] * rl * nrows * lights)
 
     # Error: one pass per configuration, and the pass exponent.
     one = defaultdict(dict)
@@ -211,13 +222,13 @@ def main():
     loo_p = math.sqrt(statistics.fmean(e * e for v in per_p.values() for e in v))
     loo_single = {n: math.sqrt(statistics.fmean(e * e for e in v)) for n, v in single.items() if v}
     p_all = fit_pilot(scenes)
-    table = [(c[0], c[1], c[2], a_v[c], p_all[c], gc[c]) for c in CONFIGS]
+    table = [(c[0], c[1], c[2], a_v[c], p_all[c], gc[c], rsc[c]) for c in CONFIGS]
     print(f"held out: V model {math.exp(loo_v):.2f}x; pilot {math.exp(loo_p):.2f}x (one run's estimate: "
           + ", ".join(f"{n} passes {math.exp(v):.2f}x" for n, v in sorted(loo_single.items())) + ")")
 
     print("inline constexpr VslPass kVslPasses[] = {")
-    for lights, nrows, cols, av, pc, gcc in table:
-        print(f"    {{{lights}, {nrows}, {cols}, {av:.4g}, {pc:.4g}, {gcc:.4g}}},")
+    for lights, nrows, cols, av, pc, gcc, rs_ in table:
+        print(f"    {{{lights}, {nrows}, {cols}, {av:.4g}, {pc:.4g}, {gcc:.4g}, {rs_:.4g}}},")
     print("};")
     print(f"inline constexpr double kPassExponent = {k:.3f};")
     print(f"inline constexpr double kPtVarianceExponent = {b:.3f};")
@@ -225,7 +236,6 @@ def main():
     print(f"inline constexpr double kGpuPerColumn = {gk:.4g};")
     print(f"inline constexpr double kGpuPerColumnView = {gv:.4g};")
     print(f"inline constexpr double kCpuFixed = {c0:.4g};")
-    print(f"inline constexpr double kCpuPerRowLight = {cr:.4g};")
 
     def held_out_table(per, loo):
         out = ["| held-out scene | error factor | bias |", "|---|---|---|"]
@@ -245,7 +255,12 @@ def main():
                  + " / ".join(f"{gc[cfg]:.4g}" for cfg in CONFIGS)
                  + " per (pixel, column) for " + " / ".join(f"{cfg[0]} lights, {cfg[2]} columns" for cfg in CONFIGS)
                  + f" (each configuration its own: their lights' widths, and so the culling and the balance heuristic's iterations, differ) + ({gk:.4g} + {gv:.4g} x triangles^{TRI_EXP}) per column; "
-                 f"CPU samples per thread: {c0:.4g} per pass + {cr:.4g} per (row, light). "
+                 f"CPU samples per thread: {c0:.4g} per pass; the rows: "
+                 + " / ".join(f"{rsc[cfg]:.3g}" for cfg in CONFIGS)
+                 + " times the probe's seconds per (row, light), the scene's own (the same configurations' order; "
+                 "probe per scene, ns: " + ", ".join(
+                     f"{s_} {statistics.median(k_[6] for k_ in keys if k_[0][0] == s_):.0f}"
+                     for s_ in sorted({k_[0][0] for k_ in keys})) + "). "
                  "Fitted to the median progressive pass (the first left out) of each of the model's configurations, "
                  "measured by `build/vsl-budget-cost SCENE --res N` at "
                  + " and ".join(f"{int(math.isqrt(p))}x{int(math.isqrt(p))}" for p in sorted({k[0][1] for k in keys}))
@@ -254,15 +269,15 @@ def main():
                  f"per sample ({cost_rows[0]['threads']} threads), medians.", "",
                  "| scene | pixels | lights | rows | cols | measured (s) | predicted (s) | predicted / measured |",
                  "|---|---|---|---|---|---|---|---|"]
-        by_scene = [(predict(g, c, px, tri, key[2], key[3], key[4]) / (t * 1e-9), key[0])
-                    for (key, t, g, c, px, tri) in keys]
+        by_scene = [(predict(g, c, px, tri, rl, key[2], key[3], key[4]) / (t * 1e-9), key[0])
+                    for (key, t, g, c, px, tri, rl) in keys]
         ratios = sorted(r for r, _ in by_scene)
         under = min(by_scene)
         lines[-2:-2] = [f"Predicted over measured: {ratios[0]:.2f} to {ratios[-1]:.2f}, median "
-                        f"{statistics.median(ratios):.2f}; the scene's own shading cost is not in the model (the "
+                        f"{statistics.median(ratios):.2f}; the scene's own shading cost is in the model only through its rows (the "
                         f"{under[1]}'s passes cost up to {1 / under[0]:.1f}x its prediction).", ""]
-        for (key, t, g, c, px, tri) in keys:
-            p = predict(g, c, px, tri, key[2], key[3], key[4])
+        for (key, t, g, c, px, tri, rl) in keys:
+            p = predict(g, c, px, tri, rl, key[2], key[3], key[4])
             lines.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]} | {key[4]} | {t * 1e-9:.2f} | {p:.2f} | "
                          f"{p / (t * 1e-9):.2f} |")
         lines += ["", "## Error", "",
@@ -272,7 +287,7 @@ def main():
                   f"relMSE on the scene, from its longest runs ("
                   + ", ".join(f"{s_} {v_pt[s_]:.3g}" for s_ in scenes) + "; --budget's pilot estimates it).", "",
                   "| lights | rows | cols | a | one-pass relMSE measured / predicted, per scene |", "|---|---|---|---|---|"]
-        for lights, nrows, cols, a, _, _ in table:
+        for lights, nrows, cols, a, _, _, _ in table:
             ps = ", ".join(f"{s_} {one_pass((lights, nrows, cols), s_):.4f} / {a * v_pt[s_] ** b:.4f}" for s_ in scenes)
             lines.append(f"| {lights} | {nrows} | {cols} | {a:.4g} | {ps} |")
         lines += ["", "Held out: each scene's one-pass relMSE predicted by the same fit to the other scenes, as the "
@@ -288,7 +303,7 @@ def main():
                   "brackets): " + ", ".join(f"{s_} {p_pilot[s_]:.4f} ({min(pilot[s_][2]):.4f}-{max(pilot[s_][2]):.4f})"
                                             for s_ in scenes) + ".", "",
                   "| lights | rows | cols | p | one-pass relMSE measured / predicted, per scene |", "|---|---|---|---|---|"]
-        for lights, nrows, cols, _, pc, _ in table:
+        for lights, nrows, cols, _, pc, _, _ in table:
             ps = ", ".join(f"{s_} {one_pass((lights, nrows, cols), s_):.4f} / {pc * p_pilot[s_]:.4f}" for s_ in scenes)
             lines.append(f"| {lights} | {nrows} | {cols} | {pc:.4g} | {ps} |")
         lines += ["", "Held out as above:", ""] + held_out_table(per_p, loo_p)

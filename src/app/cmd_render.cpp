@@ -253,6 +253,7 @@ int cmd_render(const Options& o) {
                      {"vsl_pilot_passes", plan->vsl_pilot_passes},
                      {"vsl_pass_variance", plan->vsl_pass_variance},
                      {"gpu_calibration_ns", plan->gpu_calibration_ns},
+                     {"row_light_seconds", plan->row_light_seconds},
                      {"cpu_calibration_ns", plan->cpu_calibration_ns}};
     }
     if (rs.method == Method::VslProgressive) {

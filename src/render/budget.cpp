@@ -24,12 +24,12 @@ constexpr int kPilotPasses = 16;  // at 1/16 of the pixels: one full pass's path
 constexpr int kUnbounded = 1 << 20;  // passes: the time limit stops the run
 
 double vsl_pass_seconds(const budget_model::VslPass& v, double pixels, double triangles, double threads, double gpu_ns,
-                        double cpu_ns) {
+                        double cpu_ns, double row_light_seconds) {
   using namespace budget_model;
   const double gpu = kGpuFixed + v.gpu_per_pixel_column * pixels * v.cols +
                      (kGpuPerColumn + kGpuPerColumnView * std::pow(std::max(triangles, 1.0), kTriangleExponent)) * v.cols;
-  const double cpu = kCpuFixed + kCpuPerRowLight * double(v.rows) * double(v.lights);
-  return 1e-9 * (gpu_ns * gpu + cpu_ns * cpu / threads);
+  return 1e-9 * (gpu_ns * gpu + cpu_ns * kCpuFixed / threads) +
+         v.row_scale * row_light_seconds * double(v.rows) * double(v.lights);
 }
 
 // One independent pass of a pilot: base's scene settings, one sample, no
@@ -45,6 +45,19 @@ RenderSettings pilot_pass(const RenderSettings& base, Method method, int width, 
 }
 
 }  // namespace
+
+double probe_row_light_seconds(Renderer& renderer, const RenderSettings& base) {
+  using namespace budget_model;
+  RenderSettings p = pilot_pass(base, Method::Vsl, kProbeSide, kProbeSide);
+  p.lights = kProbeLights, p.rows = kProbeRows, p.cols = kProbeCols;
+  const RenderStats st = renderer.render(p).stats;
+  double rows = 0.0;
+  for (const auto& [stage, t] : st.host_seconds)
+    if (stage == "rows") rows += t;
+  if (!(rows > 0.0) || st.rows == 0 || st.virtual_lights == 0)
+    fail("--budget: the probe render timed no rows (", st.rows, " rows, ", st.virtual_lights, " lights)");
+  return rows / (double(st.rows) * double(st.virtual_lights));
+}
 
 std::vector<Image> vsl_pilot_images(Renderer& renderer, const RenderSettings& base, int passes) {
   using namespace budget_model;
@@ -144,14 +157,10 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
 
   if (ctx) {
     const auto t_warm = Clock::now();
-    // A tiny VSL render compiles the pipelines a first pass would, so the
-    // model's steady-state pass time holds from the first pass on.
-    RenderSettings warm = base;
-    warm.method = Method::Vsl;
-    warm.width = warm.height = 8;
-    warm.lights = 64, warm.rows = 8, warm.cols = 8;
-    warm.spp = 1, warm.quiet = true;
-    renderer.render(warm);
+    // The probe: a tiny VSL render that compiles the pipelines a first pass
+    // would, so that the model's steady-state pass time holds from the first
+    // pass on, and times the scene's rows.
+    plan.row_light_seconds = probe_row_light_seconds(renderer, base);
     plan.warmup_seconds = since(t_warm);
     // The VSL pilot, where the budget affords it (after the warm-up, so that
     // it does not pay for compiling).
@@ -205,7 +214,7 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
       s.lights = v.lights, s.rows = v.rows, s.cols = v.cols;
       add(cat("vsl-progressive (", v.lights, " lights, ", v.rows, " rows, ", v.cols, " columns per pass)"), s,
           vsl_pass_seconds(v, pixels, double(scene.triangle_count()), threads, plan.gpu_calibration_ns,
-                           plan.cpu_calibration_ns),
+                           plan.cpu_calibration_ns, plan.row_light_seconds),
           use_vsl_pilot ? v.relmse_pilot_scale * plan.vsl_pass_variance
                         : v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent),
           budget_model::kPassExponent, 1.3, 1.6);

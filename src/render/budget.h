@@ -18,8 +18,8 @@
 //    where the budget affords them (budget_model.h); otherwise a_c V^b (a
 //    scene hard for the path tracer is harder for VSL too, less so); times
 //    passes^k. p_c, a_c, b and k fitted to the sweeps.
-// Planning also compiles the VSL pipelines (a tiny render), so that a first
-// pass costs what the model says. The chosen candidate runs with
+// The probe also compiles the VSL pipelines, so that a first pass costs
+// what the model says. The chosen candidate runs with
 // time_limit_fits: it stops before a pass that would end past the budget.
 #pragma once
 
@@ -54,11 +54,17 @@ struct BudgetPlan {
   int vsl_pilot_passes = 0;      // 0: the budget did not afford the VSL pilot
   double vsl_pass_variance = 0;  // the VSL pilot's P (vsl_pilot_variance)
   double gpu_calibration_ns = 0, cpu_calibration_ns = 0;
+  double row_light_seconds = 0;  // the probe's (probe_row_light_seconds); 0 without a GPU
 };
 
 // `seconds`: what is left of the budget. ctx may be null (then the path tracer).
 BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, const RenderSettings& base,
                        double seconds);
+
+// The probe (budget_model.h): a tiny VSL render of base's scene settings
+// that builds the pipelines a pass uses; returns its host seconds in rows
+// per (row, light) evaluated.
+double probe_row_light_seconds(Renderer& renderer, const RenderSettings& base);
 
 // The relative variance of one pass, var / (r^2 + 0.01) averaged over pixels
 // and channels (relMSE's form), from independent one-pass images: var per

@@ -1,11 +1,12 @@
 // The model behind --budget (render/budget.h), fitted by
 // tools/fit_budget.py (bash tools/budget.sh), which prints this table and
 // writes the fit against the measurements to docs/budget-model.md: the cost
-// to vsl-budget-cost's passes of these configurations at 128x128 and
-// 512x512, the error to the tradeoff sweep (128x128). Costs are in
+// to vsl-budget-cost's passes of these configurations at 32x32, 128x128
+// and 512x512, the error to the tradeoff sweep (128x128). Costs are in
 // calibration samples: GPU ones (gpu/calibration.h) for the GPU stages, CPU
-// ones (core/cpu_calibration.h, per thread) for the host's. Both on six
-// scenes (cornell, cornell-glossy, gallery, hall, kitchen, tableau).
+// ones (core/cpu_calibration.h, per thread) for the host's, except the
+// rows, which the probe times on the scene itself. All on six scenes
+// (cornell, cornell-glossy, gallery, hall, kitchen, tableau).
 #pragma once
 
 #include <cstdint>
@@ -19,20 +20,23 @@ namespace vsl::budget_model {
 // estimate). Both fitted over the sweeps' scenes. Its columns cost
 // gpu_per_pixel_column GPU samples per (pixel, column): per configuration,
 // as their lights' widths (and so the culling and the balance heuristic's
-// iterations) differ.
+// iterations) differ. Its rows cost row_scale times the probe's measured
+// seconds per (row, light) (below) per (row, light): the rows are the
+// scene's own shading on the host, up to 4x apart between scenes.
 struct VslPass {
   std::uint64_t lights;
   int rows, cols;
   double relmse_scale;
   double relmse_pilot_scale;
   double gpu_per_pixel_column;
+  double row_scale;
 };
 inline constexpr VslPass kVslPasses[] = {
-    {1000, 300, 100, 0.006428, 2.192, 7.039},
-    {2500, 300, 300, 0.003908, 1.333, 7.774},
-    {10000, 300, 300, 0.003098, 1.057, 6.837},
-    {10000, 300, 1000, 0.002243, 0.765, 6.05},
-    {40000, 300, 1000, 0.002486, 0.8479, 6.07},
+    {1000, 300, 100, 0.006428, 2.192, 8.144, 1.511},
+    {2500, 300, 300, 0.003908, 1.333, 7.517, 1.414},
+    {10000, 300, 300, 0.003098, 1.057, 7.118, 0.6679},
+    {10000, 300, 1000, 0.002243, 0.765, 6.418, 1.016},
+    {40000, 300, 1000, 0.002486, 0.8479, 6.417, 0.5428},
 };
 
 // The VSL pilot: kVslPilotPasses small independent VSL renders of about
@@ -59,14 +63,19 @@ inline constexpr double kPtVarianceExponent = 0.558;
 // relMSE of the running mean ~ passes^kPassExponent.
 inline constexpr double kPassExponent = -0.225;
 
-// A VSL pass's cost (beside each configuration's per-(pixel, column) one).
-// No per-light term: every configuration has 300 rows, so the fit cannot
-// tell tracing and sizing a light from its rows.
-inline constexpr double kGpuFixed = 2.068e+06;       // GPU samples per pass
-inline constexpr double kGpuPerColumn = 2.075e+05;   // per shadow-mapped column: its cube map
-inline constexpr double kGpuPerColumnView = 1.755e+04;  // per column, times triangles^kTriangleExponent
+// The probe: the tiny VSL render that also compiles the pipelines before
+// the first pass. Its host time in rows, over its rows times lights, is the
+// scene's seconds per (row, light) on this machine (about 5 % run to run).
+inline constexpr int kProbeSide = 16;
+inline constexpr std::uint64_t kProbeLights = 1000;
+inline constexpr int kProbeRows = 64, kProbeCols = 8;
+
+// A VSL pass's cost (beside each configuration's per-(pixel, column) and
+// rows ones).
+inline constexpr double kGpuFixed = 0;             // GPU samples per pass
+inline constexpr double kGpuPerColumn = 9.422e+04;   // per shadow-mapped column: its cube map
+inline constexpr double kGpuPerColumnView = 1.282e+04;  // per column, times triangles^kTriangleExponent
 inline constexpr double kTriangleExponent = 0.3;     // vsl bench's scale/ cases: culled, simplified
 inline constexpr double kCpuFixed = 0;               // CPU samples per pass, per thread
-inline constexpr double kCpuPerRowLight = 7.446;     // one (row, light) of the reduced matrix, with its light
 
 }  // namespace vsl::budget_model

@@ -92,6 +92,7 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
     EXPECT_GT(plan.pt_pass_variance, 0.0);
     EXPECT_GT(plan.gpu_calibration_ns, 0.0);
     EXPECT_GT(plan.cpu_calibration_ns, 0.0);
+    EXPECT_GT(plan.row_light_seconds, 0.0);
     EXPECT_LT(plan.pilot_seconds, seconds);
     // Each part timed on its own, and together they cover the whole:
     // nothing in planning goes untimed (the gaps between them are microseconds).
@@ -131,6 +132,8 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
       const BudgetCandidate& c = plan.candidates[i + 1];
       EXPECT_EQ(c.settings.lights, v.lights) << c.name;
       EXPECT_EQ(c.settings.cols, v.cols) << c.name;
+      // Its rows at the probe's measured cost, beside the GPU's.
+      EXPECT_GT(c.pass_seconds, v.row_scale * plan.row_light_seconds * v.rows * double(v.lights)) << c.name;
       if (!(c.passes >= 1.0)) continue;
       const double one = vsl_pilot ? v.relmse_pilot_scale * plan.vsl_pass_variance
                                    : v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent);
@@ -168,6 +171,34 @@ TEST(Budget, VslPilotIsTheSameAtEveryResolution) {
   s.width = s.height = 128;
   s.seed = 2;
   EXPECT_NE(relative_pass_variance(vsl_pilot_images(renderer, s, 2)), relative_pass_variance(a));
+  EXPECT_EQ(ctx->validation_messages(), 0);
+}
+
+// The probe's seconds per (row, light) are what a pass's rows cost: the
+// rows of a 32x32 render with 300 rows take 300 x its lights times them,
+// within the noise of two timings (a wide band: the lights' widths differ
+// with their count, and the hall's rows cost 2.5x cornell-glossy's).
+TEST(Budget, TheProbeTimesWhatAPassesRowsCost) {
+  auto ctx = test::make_test_context();
+  for (const char* name : {"cornell-glossy", "hall"}) {
+    const Scene scene = load_scene(name);
+    Renderer renderer(ctx.get(), scene);
+    RenderSettings s;
+    s.width = s.height = 32;
+    s.quiet = true;
+    const double probe = probe_row_light_seconds(renderer, s);
+    s.method = Method::Vsl;
+    s.lights = budget_model::kProbeLights, s.rows = 300, s.cols = 20;
+    const RenderStats st = renderer.render(s).stats;
+    double rows = 0.0;
+    for (const auto& [stage, t] : st.host_seconds)
+      if (stage == "rows") rows += t;
+    const double per = rows / (double(st.rows) * double(st.virtual_lights));
+    std::printf("%s: the probe %.0f ns per (row, light), a pass's rows %.0f ns\n", name, 1e9 * probe, 1e9 * per);
+    EXPECT_EQ(st.rows, 300u);
+    EXPECT_GT(per, probe / 3.0) << name;
+    EXPECT_LT(per, probe * 3.0) << name;
+  }
   EXPECT_EQ(ctx->validation_messages(), 0);
 }
 
