@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The --budget model and its check (docs/budget-model.md, docs/budget.md):
-# times the model's pass configurations on the sweep's scenes at 128x128 and
-# 512x512 (build/vsl-budget-cost, cached in build/budget-cost/; delete a CSV
-# to remeasure; about 22 minutes in all) and the VSL pilot on each scene
+# times the model's pass configurations on the sweep's scenes at 32x32,
+# 128x128 and 512x512 (build/vsl-budget-cost, cached in build/budget-cost/;
+# delete a CSV to remeasure; about 20 minutes in all) and the VSL pilot on each scene
 # (build/budget-cost/pilot-*.csv, 16 passes, 2-7 s a scene), fits the
 # model's cost to them and its error to the tradeoff sweep's CSVs (bash tools/tradeoff.sh first; the
 # printed constants belong in src/render/budget_model.h), then runs

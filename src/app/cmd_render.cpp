@@ -247,7 +247,7 @@ int cmd_render(const Options& o) {
                      {"planning_seconds", plan->pilot_seconds},
                      {"planning", {{"calibrations", plan->calibration_seconds},
                                    {"pt_pilot", plan->pt_pilot_seconds},
-                                   {"vsl_warmup", plan->warmup_seconds},
+                                   {"vsl_probe", plan->probe_seconds},
                                    {"vsl_pilot", plan->vsl_pilot_seconds}}},
                      {"pt_pass_variance", plan->pt_pass_variance},
                      {"vsl_pilot_passes", plan->vsl_pilot_passes},

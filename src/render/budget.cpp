@@ -156,13 +156,13 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   plan.pt_pilot_seconds = since(t_pilot);
 
   if (ctx) {
-    const auto t_warm = Clock::now();
+    const auto t_probe = Clock::now();
     // The probe: a tiny VSL render that compiles the pipelines a first pass
     // would, so that the model's steady-state pass time holds from the first
     // pass on, and times the scene's rows.
     plan.row_light_seconds = probe_row_light_seconds(renderer, base);
-    plan.warmup_seconds = since(t_warm);
-    // The VSL pilot, where the budget affords it (after the warm-up, so that
+    plan.probe_seconds = since(t_probe);
+    // The VSL pilot, where the budget affords it (after the probe, so that
     // it does not pay for compiling).
     if (seconds >= budget_model::kVslPilotMinSeconds) {
       const auto t_vsl = Clock::now();

@@ -46,10 +46,10 @@ struct BudgetPlan {
   std::vector<BudgetCandidate> candidates;
   int chosen = 0;
   double pilot_seconds = 0;      // spent planning (pilot, calibrations, pipelines)
-  // Its parts: the two calibrations, the path tracer's pilot, the tiny VSL
-  // render that builds the pipelines and the VSL pilot (--stats:
+  // Its parts: the two calibrations, the path tracer's pilot, the probe (a tiny VSL
+  // render that times the rows and builds the pipelines) and the VSL pilot (--stats:
   // budget.planning).
-  double calibration_seconds = 0, pt_pilot_seconds = 0, warmup_seconds = 0, vsl_pilot_seconds = 0;
+  double calibration_seconds = 0, pt_pilot_seconds = 0, probe_seconds = 0, vsl_pilot_seconds = 0;
   double pt_pass_variance = 0;   // the pilot's relMSE of one path-traced pass
   int vsl_pilot_passes = 0;      // 0: the budget did not afford the VSL pilot
   double vsl_pass_variance = 0;  // the VSL pilot's P (vsl_pilot_variance)

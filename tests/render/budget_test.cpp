@@ -98,11 +98,11 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
     // nothing in planning goes untimed (the gaps between them are microseconds).
     EXPECT_GT(plan.calibration_seconds, 0.0);
     EXPECT_GT(plan.pt_pilot_seconds, 0.0);
-    EXPECT_GT(plan.warmup_seconds, 0.0);
+    EXPECT_GT(plan.probe_seconds, 0.0);
     EXPECT_EQ(plan.vsl_pilot_passes, vsl_pilot ? budget_model::kVslPilotPasses : 0);
     EXPECT_EQ(plan.vsl_pilot_seconds > 0.0, vsl_pilot);
     EXPECT_EQ(plan.vsl_pass_variance > 0.0, vsl_pilot);
-    EXPECT_NEAR(plan.calibration_seconds + plan.pt_pilot_seconds + plan.warmup_seconds + plan.vsl_pilot_seconds,
+    EXPECT_NEAR(plan.calibration_seconds + plan.pt_pilot_seconds + plan.probe_seconds + plan.vsl_pilot_seconds,
                 plan.pilot_seconds, 1e-3);
     double best = std::numeric_limits<double>::infinity();
     for (const BudgetCandidate& c : plan.candidates) {
