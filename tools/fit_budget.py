@@ -89,9 +89,18 @@ def main():
     if not cost_rows:
         sys.exit("fit_budget: no cost rows; run build/vsl-budget-cost (bash tools/budget.sh does)")
     groups = defaultdict(list)
+    first = {}
     for r in cost_rows:
+        key = (r["scene"], int(r["pixels"]), int(r["lights"]), int(r["rows"]), int(r["cols"]))
         if int(r["pass"]) > 1:
-            groups[(r["scene"], int(r["pixels"]), int(r["lights"]), int(r["rows"]), int(r["cols"]))].append(r)
+            groups[key].append(r)
+        else:
+            first[key] = r
+    # The first pass's setup (its shadow maps' first allocation and touch):
+    # its time over the median pass, in GPU samples, the median over them.
+    setups = sorted((float(first[k]["seconds"]) - statistics.median(float(x["seconds"]) for x in rs)) * 1e9 /
+                    float(first[k]["gpu_calibration_ns"]) for k, rs in groups.items() if k in first)
+    setup = statistics.median(setups) if setups else 0.0
     feats, ys, keys = [], [], []
     for key, rs in sorted(groups.items()):
         _, px, lights, nrows, cols = key
@@ -236,6 +245,7 @@ def main():
     print(f"inline constexpr double kGpuPerColumn = {gk:.4g};")
     print(f"inline constexpr double kGpuPerColumnView = {gv:.4g};")
     print(f"inline constexpr double kCpuFixed = {c0:.4g};")
+    print(f"inline constexpr double kFirstPassSetup = {setup:.2g};")
 
     def held_out_table(per, loo):
         out = ["| held-out scene | error factor | bias |", "|---|---|---|"]
@@ -267,6 +277,10 @@ def main():
                  + f"; calibration on that machine: GPU {statistics.median(k[2] for k in keys):.3g} ns, "
                  f"CPU {statistics.median(k[3] for k in keys) * float(cost_rows[0]['threads']):.3g} ns "
                  f"per sample ({cost_rows[0]['threads']} threads), medians.", "",
+                 f"The first pass after the probe costs {setup:.2g} GPU samples more than the others (the median of "
+                 f"its excess over the median pass; quartiles {setups[len(setups) // 4]:.2g} and "
+                 f"{setups[3 * len(setups) // 4]:.2g}): it allocates and first touches the shadow maps that later "
+                 "passes reuse. --budget plans for it, and predicts the second pass as the first less it.", "",
                  "| scene | pixels | lights | rows | cols | measured (s) | predicted (s) | predicted / measured |",
                  "|---|---|---|---|---|---|---|---|"]
         by_scene = [(predict(g, c, px, tri, rl, key[2], key[3], key[4]) / (t * 1e-9), key[0])

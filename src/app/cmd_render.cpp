@@ -236,6 +236,7 @@ int cmd_render(const Options& o) {
       for (const BudgetCandidate& c : plan->candidates)
         cands.push_back({{"name", c.name},
                          {"pass_seconds", c.pass_seconds},
+                         {"first_pass_setup", c.first_pass_setup},
                          {"pass_margin", c.pass_margin},
                          {"single_margin", c.single_margin},
                          {"passes", c.passes},

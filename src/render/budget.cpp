@@ -184,24 +184,27 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   // runs long (the hall at 32x32 chose one 2,500-light pass with 1.33x its
   // prediction left and ended at 1.11 T); later passes are dropped when the
   // last one ran long (time_limit_fits).
-  auto add = [&](std::string name, RenderSettings s, double pass_seconds, double relmse_one_pass, double exponent,
-                 double margin, double single) {
+  // setup: what the first pass costs more than the others.
+  auto add = [&](std::string name, RenderSettings s, double pass_seconds, double setup, double relmse_one_pass,
+                 double exponent, double margin, double single) {
     BudgetCandidate c;
     c.name = std::move(name);
     s.spp = kUnbounded;
     s.time_limit = left;
     s.time_limit_fits = true;
+    s.first_pass_setup = setup;
     c.settings = s;
     c.pass_seconds = pass_seconds;
+    c.first_pass_setup = setup;
     c.pass_margin = margin;
     c.single_margin = single;
-    c.passes = left >= single * pass_seconds ? std::floor(left / (margin * pass_seconds)) : 0.0;
+    c.passes = left >= single * pass_seconds + setup ? std::floor((left - setup) / (margin * pass_seconds)) : 0.0;
     c.relmse = c.passes >= 1.0 ? relmse_one_pass * std::pow(c.passes, exponent) : std::numeric_limits<double>::infinity();
     plan.candidates.push_back(c);
   };
   RenderSettings pt = base;
   pt.method = Method::Pt;
-  add("pt", pt, pt_pass, plan.pt_pass_variance, -1.0, 1.0, 1.0);  // timed by its pilot
+  add("pt", pt, pt_pass, 0.0, plan.pt_pass_variance, -1.0, 1.0, 1.0);  // timed by its pilot
   if (ctx && plan.gpu_calibration_ns > 0.0) {
     const double threads = std::max(1u, std::thread::hardware_concurrency());
     // A pilot whose renders agree exactly (or not finite) has measured no
@@ -215,6 +218,7 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
       add(cat("vsl-progressive (", v.lights, " lights, ", v.rows, " rows, ", v.cols, " columns per pass)"), s,
           vsl_pass_seconds(v, pixels, double(scene.triangle_count()), threads, plan.gpu_calibration_ns,
                            plan.cpu_calibration_ns, plan.row_light_seconds),
+          1e-9 * plan.gpu_calibration_ns * budget_model::kFirstPassSetup,
           use_vsl_pilot ? v.relmse_pilot_scale * plan.vsl_pass_variance
                         : v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent),
           budget_model::kPassExponent, 1.3, 1.6);

@@ -35,6 +35,7 @@ struct BudgetCandidate {
   std::string name;          // "pt", "vsl-progressive 2500 lights, 300 rows, 300 cols"
   RenderSettings settings;   // what it would run (spp: as many passes as fit)
   double pass_seconds = 0;   // predicted
+  double first_pass_setup = 0;  // predicted more for the first (settings.first_pass_setup)
   double pass_margin = 1;    // a pass is planned at pass_seconds times this,
   double single_margin = 1;  // and a plan of one pass at this (no later pass to drop)
   double passes = 0;         // that fit in the budget left so planned

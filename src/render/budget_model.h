@@ -77,5 +77,11 @@ inline constexpr double kGpuPerColumn = 9.422e+04;   // per shadow-mapped column
 inline constexpr double kGpuPerColumnView = 1.282e+04;  // per column, times triangles^kTriangleExponent
 inline constexpr double kTriangleExponent = 0.3;     // vsl bench's scale/ cases: culled, simplified
 inline constexpr double kCpuFixed = 0;               // CPU samples per pass, per thread
+// The first pass after the probe also allocates and first touches its
+// shadow maps, which later passes reuse (render/shadow_maps.h): GPU samples
+// more than the passes after it (the median over vsl-budget-cost's
+// configurations, quartiles 2.1e7 and 4.7e7; not tied to the maps'
+// bytes).
+inline constexpr double kFirstPassSetup = 2.9e7;
 
 }  // namespace vsl::budget_model

@@ -1,5 +1,6 @@
 #include "render/progressive.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -41,11 +42,12 @@ RenderResult render_progressive(Renderer& renderer, const RenderSettings& s, con
   if (first < 0 || first >= end || end > s.spp)
     fail("--passes ", first, ":", end, " is not a range of the ", s.spp, " passes");
   RenderResult out;
-  // time_limit_fits: the next pass is predicted to take as long as the last
-  // (the first also compiles pipelines).
+  // time_limit_fits: the next pass is predicted to take as long as the last,
+  // the first less its setup.
   double last_pass = 0.0;
   for (int pass = first; pass < end; ++pass) {
-    if (pass > first && s.time_limit > 0.0 && elapsed() + (s.time_limit_fits ? last_pass : 0.0) >= s.time_limit)
+    const double next = pass == first + 1 ? std::max(0.0, last_pass - s.first_pass_setup) : last_pass;
+    if (pass > first && s.time_limit > 0.0 && elapsed() + (s.time_limit_fits ? next : 0.0) >= s.time_limit)
       break;
     if (pass > first && hooks.stop && hooks.stop->load()) break;
     const double pass_start = elapsed();

@@ -72,9 +72,12 @@ struct RenderSettings {
   // --time-limit seconds pass first; --checkpoint K writes every K passes.
   double time_limit = 0.0;
   int checkpoint = 0;
-  // Stop before a pass that the mean pass so far says would end past
-  // time_limit, instead of after it (--budget).
+  // Stop before a pass that the last pass says would end past time_limit,
+  // instead of after it (--budget). The second pass is predicted as the
+  // first less first_pass_setup: what the first spends on what later passes
+  // reuse (its shadow maps' first allocation and touch).
   bool time_limit_fits = false;
+  double first_pass_setup = 0.0;
   // vsl-progressive: pass i's radii are r_i^2 = r_{i-1}^2 (i + alpha) / (i + 1)
   // (render/progressive.h); 1 keeps them. 2/3 as pbrt-v4's SPPM: 1/2 was
   // better on cornell-glossy, where the radius bias dominates, and worse on

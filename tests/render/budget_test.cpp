@@ -110,10 +110,12 @@ TEST(Budget, ChoosesTheLowestPredictedError) {
       EXPECT_GE(c.pass_margin, 1.0) << c.name;
       EXPECT_GE(c.single_margin, c.pass_margin) << c.name;
       const double left = seconds - plan.pilot_seconds;
-      EXPECT_EQ(c.passes, left >= c.single_margin * c.pass_seconds
-                              ? std::floor(left / (c.pass_margin * c.pass_seconds))
+      EXPECT_EQ(c.passes, left >= c.single_margin * c.pass_seconds + c.first_pass_setup
+                              ? std::floor((left - c.first_pass_setup) / (c.pass_margin * c.pass_seconds))
                               : 0.0)
           << c.name;
+      EXPECT_EQ(c.settings.first_pass_setup, c.first_pass_setup) << c.name;
+      EXPECT_EQ(c.first_pass_setup > 0.0, c.settings.method != Method::Pt) << c.name;
       EXPECT_EQ(std::isfinite(c.relmse), c.passes >= 1.0) << c.name;
       EXPECT_TRUE(c.settings.time_limit_fits);
       best = std::min(best, c.relmse);
