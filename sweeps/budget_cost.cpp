@@ -9,8 +9,8 @@
 //   vsl-budget-cost SCENE [--res N] [--passes P] [--out DIR]
 // writes DIR/cost-SCENE-N.csv, one row per pass, with the probe's seconds
 // per (row, light) that --budget measures before the passes; the first pass
-// of each configuration also builds what the Renderer keeps (fit_budget.py
-// drops it).
+// of each configuration also sets up what the later passes reuse
+// (fit_budget.py fits the passes to the others, the setup to its excess).
 //   vsl-budget-cost SCENE --pilot P [--out DIR]
 // writes DIR/pilot-SCENE.csv instead: the VSL pilot's P (render/budget.h,
 // vsl_pilot_variance) from all P passes, its expectation for the error

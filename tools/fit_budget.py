@@ -7,7 +7,7 @@
 
 Cost of one VSL pass, in the machine's calibration samples, fitted to the
 progressive passes of `vsl-budget-cost` (the model's own configurations,
-at two resolutions: at one, the per-(pixel, column) and per-column terms
+at three resolutions: at one, the per-(pixel, column) and per-column terms
 are nearly collinear):
     seconds * 1e9 = gpu_ns * (G0 + Gc[config] * pixels * cols + (Gk + Gv * triangles^0.3) * cols)
                   + cpu_ns / threads * C0
@@ -15,8 +15,9 @@ are nearly collinear):
 row_light_seconds the probe's (--budget's tiny first VSL render: its rows'
 host seconds per (row, light), the scene's own shading cost), R one scale
 per configuration (their lights' widths differ); a non-negative least-squares fit to each (scene, resolution,
-configuration)'s median pass (the first, which builds what the Renderer
-keeps, left out), weighted by 1 / time so that small passes count as much
+configuration)'s median pass (the first, which also sets up the shadow maps
+the later passes reuse, left out: its excess over the median pass, the
+median over them, is the first pass's setup), weighted by 1 / time so that small passes count as much
 as large ones. Error: the one-pass relMSE of
 each configuration (less the reference's own noise) is a V^b, V the
 scene's one-pass path-traced relMSE (which --budget's pilot measures; taken

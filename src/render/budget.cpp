@@ -54,8 +54,8 @@ double probe_row_light_seconds(Renderer& renderer, const RenderSettings& base) {
   double rows = 0.0;
   for (const auto& [stage, t] : st.host_seconds)
     if (stage == "rows") rows += t;
-  if (!(rows > 0.0) || st.rows == 0 || st.virtual_lights == 0)
-    fail("--budget: the probe render timed no rows (", st.rows, " rows, ", st.virtual_lights, " lights)");
+  // No rows or no lights (a scene without emitters): its rows cost nothing.
+  if (st.rows == 0 || st.virtual_lights == 0) return 0.0;
   return rows / (double(st.rows) * double(st.virtual_lights));
 }
 

@@ -64,7 +64,7 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
 
 // The probe (budget_model.h): a tiny VSL render of base's scene settings
 // that builds the pipelines a pass uses; returns its host seconds in rows
-// per (row, light) evaluated.
+// per (row, light) evaluated (0 where it has no rows or no lights).
 double probe_row_light_seconds(Renderer& renderer, const RenderSettings& base);
 
 // The relative variance of one pass, var / (r^2 + 0.01) averaged over pixels

@@ -22,7 +22,7 @@ namespace vsl::budget_model {
 // as their lights' widths (and so the culling and the balance heuristic's
 // iterations) differ. Its rows cost row_scale times the probe's measured
 // seconds per (row, light) (below) per (row, light): the rows are the
-// scene's own shading on the host, up to 4x apart between scenes.
+// scene's own shading on the host, 5.7x apart between the six scenes.
 struct VslPass {
   std::uint64_t lights;
   int rows, cols;
