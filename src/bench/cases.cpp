@@ -42,9 +42,8 @@ const char* method_label(Method m) { return method_name(m); }
 // error, which is reported through the state) and the last stats.
 // A host stage (host_seconds) is timed by its wall clock instead.
 double stage_time(const RenderStats& stats, const char* stage) {
-  for (const auto& [name, t] : stats.host_seconds)
-    if (name == stage) return t;
-  return stats.time(stage);
+  const double host = stats.host_time(stage);
+  return host > 0.0 ? host : stats.time(stage);
 }
 
 double time_stage(State& st, Context& ctx, const Scene& scene, const RenderSettings& s,

@@ -51,9 +51,7 @@ double probe_row_light_seconds(Renderer& renderer, const RenderSettings& base) {
   RenderSettings p = pilot_pass(base, Method::Vsl, kProbeSide, kProbeSide);
   p.lights = kProbeLights, p.rows = kProbeRows, p.cols = kProbeCols;
   const RenderStats st = renderer.render(p).stats;
-  double rows = 0.0;
-  for (const auto& [stage, t] : st.host_seconds)
-    if (stage == "rows") rows += t;
+  const double rows = st.host_time("rows");
   // No rows or no lights (a scene without emitters): its rows cost nothing.
   if (st.rows == 0 || st.virtual_lights == 0) return 0.0;
   return rows / (double(st.rows) * double(st.virtual_lights));

@@ -62,6 +62,11 @@ void add_named(std::vector<std::pair<std::string, double>>& to, const std::strin
     if (name == stage) { t += seconds; return; }
   to.emplace_back(stage, seconds);
 }
+double named(const std::vector<std::pair<std::string, double>>& times, const std::string& stage) {
+  for (const auto& [name, t] : times)
+    if (name == stage) return t;
+  return 0.0;
+}
 }  // namespace
 
 void RenderStats::add_time(const std::string& stage, double seconds) { add_named(stage_seconds, stage, seconds); }
@@ -88,10 +93,7 @@ void RenderStats::accumulate(const RenderStats& pass) {
   nonfinite.insert(nonfinite.end(), pass.nonfinite.begin(), pass.nonfinite.end());
 }
 
-double RenderStats::time(const std::string& stage) const {
-  for (const auto& [name, t] : stage_seconds)
-    if (name == stage) return t;
-  return 0.0;
-}
+double RenderStats::time(const std::string& stage) const { return named(stage_seconds, stage); }
+double RenderStats::host_time(const std::string& stage) const { return named(host_seconds, stage); }
 
 }  // namespace vsl

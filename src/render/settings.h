@@ -160,7 +160,8 @@ struct RenderStats {
     double seconds = 0.0;
   } progressive;
   void add_time(const std::string& stage, double seconds);
-  double time(const std::string& stage) const;
+  double time(const std::string& stage) const;       // a GPU stage's seconds (0: none)
+  double host_time(const std::string& stage) const;  // a CPU stage's seconds (0: none)
   // Adds another render's times and counts (a progressive render's passes);
   // `lights` is per render, so it is taken, not summed.
   void accumulate(const RenderStats& pass);

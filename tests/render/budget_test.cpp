@@ -192,10 +192,7 @@ TEST(Budget, TheProbeTimesWhatAPassesRowsCost) {
     s.method = Method::Vsl;
     s.lights = budget_model::kProbeLights, s.rows = 300, s.cols = 20;
     const RenderStats st = renderer.render(s).stats;
-    double rows = 0.0;
-    for (const auto& [stage, t] : st.host_seconds)
-      if (stage == "rows") rows += t;
-    const double per = rows / (double(st.rows) * double(st.virtual_lights));
+    const double per = st.host_time("rows") / (double(st.rows) * double(st.virtual_lights));
     std::printf("%s: the probe %.0f ns per (row, light), a pass's rows %.0f ns\n", name, 1e9 * probe, 1e9 * per);
     EXPECT_EQ(st.rows, 300u);
     EXPECT_GT(per, probe / 3.0) << name;
