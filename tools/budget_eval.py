@@ -35,6 +35,14 @@ def noise_of(path):
         return max((ref_noise(r) for r in csv.DictReader(f)), default=0.0)
 
 
+def calibrations(path):
+    """The sweep's calibration samples (GPU, CPU ns), medians over its rows."""
+    with open(path, newline="") as f:
+        rs = list(csv.DictReader(f))
+    med = lambda k: statistics.median(float(r[k]) for r in rs if r.get(k)) if any(r.get(k) for r in rs) else 0.0
+    return med("gpu_calibration_ns"), med("cpu_calibration_ns")
+
+
 def sweep(path):
     groups = defaultdict(list)
     with open(path, newline="") as f:
@@ -45,7 +53,7 @@ def sweep(path):
         e = [float(r["relmse"]) - ref_noise(r) for r in rs]
         se = statistics.stdev(e) / math.sqrt(len(e)) if len(e) > 1 else 0.0
         out.append({"method": method, "label": label, "seconds": statistics.median(float(r["seconds"]) for r in rs),
-                    "relmse": statistics.fmean(e), "se": se})
+                    "relmse": statistics.fmean(e), "se": se, "n": len(e)})
     return out
 
 
@@ -65,6 +73,46 @@ def pt_at(points, t, ref_spp, corrected=False):
             return math.exp(math.log(a[1]) + u * (math.log(b[1]) - math.log(a[1]))), max(a[2] / a[1], b[2] / b[1])
 
 
+def process_overhead(scene, method, tmp, runs=3):
+    """What running a configuration as a command adds to the sweep's time,
+    which is render() inside one process (vsl-tradeoff, its Vulkan device
+    and compiled pipelines shared by all its renders): the median whole
+    process time of a tiny render, which is start-up, scene load, the
+    pipelines' compilation and the outputs' writing (an upper bound)."""
+    extra = ["--method", "pt", "--spp", "1"] if method == "pt" else ["--method", "vsl", "--lights", "100", "--rows", "16",
+                                                                      "--cols", "10"]
+    times = []
+    for _ in range(runs):
+        t0 = time.monotonic()
+        subprocess.run(["build/vsl", "render", scene, "--res", "8x8", "--quiet", "-o", os.path.join(tmp, "o.exr")] + extra,
+                       check=True)
+        times.append(time.monotonic() - t0)
+    return statistics.median(times)
+
+
+def seed_means(cells):
+    """Like with like: each (scene, T)'s runs, their mean over the seeds
+    against the best's mean over the sweep's, within twice the standard
+    error of the difference. A single run against the best's mean is a
+    harder test than the best configuration would pass itself: its own
+    runs spread by sqrt(seeds) times its standard error. cells: (scene, T)
+    -> each seed's (relMSE, best), best = (name, relMSE, its SE, seeds)."""
+    mean_hits, self_misses, self_runs = 0, 0.0, 0
+    for v in cells.values():
+        es = [e for e, _ in v]
+        best = v[0][1]
+        se = statistics.stdev(es) / math.sqrt(len(es)) if len(es) > 1 else 0.0
+        mean_hits += statistics.fmean(es) <= best[1] + 2 * max(math.hypot(se, best[2]), 0.1 * best[1])
+        sd_best = best[2] * math.sqrt(best[3])
+        bound = best[1] + 2 * max(best[2], 0.1 * best[1])
+        self_runs += len(v)
+        if sd_best > 0:
+            self_misses += len(v) * 0.5 * math.erfc((bound - best[1]) / (sd_best * math.sqrt(2)))
+    return (f"Mean over the seeds: {mean_hits} of {len(cells)} (scene, T) within twice the standard error of "
+            f"the difference from the best's mean (at least 10 % of it). Runs of the best configuration itself, "
+            f"spread normally, would put about {self_misses:.1f} of {self_runs} past the per-run bound above.")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--scenes", default="cornell-glossy tableau hall")
@@ -79,19 +127,27 @@ def main():
              f"Made by `bash tools/budget.sh`: `vsl render SCENE --budget T --res {args.res}x{args.res} --pixel-centres` "
              "on each scene, timed from process start to exit, its relMSE against the sweep's reference "
              f"(`{args.sweeps}/`, `bash tools/tradeoff.sh`; less the reference's own noise where the sweep measured it), "
-             "and the best fixed configuration of that sweep at T "
-             "(see tools/budget_eval.py). The model is in docs/budget-model.md.", "",
+             "and the best fixed configuration of that sweep at T, run as a command: the sweep times render() in one "
+             "process, so each of its times gets what a process adds, measured per scene "
+             "(see tools/budget_eval.py and the line under the table). The model is in docs/budget-model.md.", "",
              "| scene | T (s) | seed | choice | predicted relMSE (best other) | passes | time (s) | time / T | relMSE | "
              "best fixed at T | its relMSE | ratio | within noise |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     ratios, fractions, hits = [], [], 0
     ok = True
     runs = []  # the sweep CSV's columns that plot_tradeoff.py reads
+    cells = defaultdict(list)  # (scene, T): each seed's (relMSE, best fixed)
+    overheads = []  # (scene, pt, Vulkan) seconds a command adds to the sweep's times
+    sweep_cal, run_cal = [], []  # (GPU, CPU) calibration ns: the sweep's scenes, the budget runs
     with tempfile.TemporaryDirectory() as tmp:
         for scene in args.scenes.split():
             csv_path = os.path.join(args.sweeps, f"tradeoff-{scene}.csv")
             pts, noise = sweep(csv_path), noise_of(csv_path)
+            sweep_cal.append(calibrations(csv_path))
             ref = os.path.join(args.sweeps, f"reference-{scene}-{args.res}-4096.exr")
+            # The fixed configurations as commands, as the budget's runs are timed.
+            oh = {m: process_overhead(scene, m, tmp) for m in ("pt", "vsl")}
+            overheads.append((scene, oh["pt"], oh["vsl"]))
             for T, seed in [(float(x), int(sd)) for x in args.budgets.split() for sd in args.seeds.split()]:
                 exr, js, cj = (os.path.join(tmp, n) for n in ("b.exr", "b.json", "c.json"))
                 t0 = time.monotonic()
@@ -102,12 +158,13 @@ def main():
                 metrics = json.load(open(cj))
                 e = metrics["relmse"] - noise
                 st = json.load(open(js))
+                run_cal.append((st["budget"].get("gpu_calibration_ns", 0.0), st["budget"].get("cpu_calibration_ns", 0.0)))
                 passes = st.get("progressive", st.get("path_tracer", {})).get("passes", 0)
-                e_pt, rel_pt = pt_at(pts, T, 4096, noise > 0)
-                best = ("pt at T", e_pt, rel_pt * e_pt)
+                e_pt, rel_pt = pt_at(pts, T - oh["pt"], 4096, noise > 0)
+                best = ("pt at T", e_pt, rel_pt * e_pt, next(p["n"] for p in pts if p["method"] == "pt"))
                 for p in pts:
-                    if p["method"] != "pt" and p["seconds"] <= T and p["relmse"] < best[1]:
-                        best = (f"{p['method']} {p['label']}", p["relmse"], p["se"])
+                    if p["method"] != "pt" and p["seconds"] + oh["vsl"] <= T and p["relmse"] < best[1]:
+                        best = (f"{p['method']} {p['label']}", p["relmse"], p["se"], p["n"])
                 bound = best[1] + 2 * max(best[2], 0.1 * best[1])
                 within = e <= bound
                 ok &= within
@@ -116,6 +173,7 @@ def main():
                 other = min((c["relmse"] for c in cands if c["name"] != st["budget"]["chosen"] and c["relmse"] is not None),
                             default=float("inf"))
                 ratios.append(e / best[1])
+                cells[(scene, T)].append((e, best))
                 fractions.append(wall / T)
                 hits += within
                 lines.append(f"| {scene} | {T:g} | {seed} | {st['budget']['chosen']} | {pred:.3g} ({other:.3g}) | {passes} | {wall:.2f} | {wall / T:.2f} | "
@@ -130,6 +188,26 @@ def main():
                   f"geometric mean {math.exp(statistics.fmean(math.log(max(r, 1e-12)) for r in ratios)):.2f}x, median "
                   f"{statistics.median(ratios):.2f}x, worst {max(ratios):.2f}x; time / T {min(fractions):.2f} to "
                   f"{max(fractions):.2f}."]
+        print(lines[-1])
+    if any(len(v) > 1 for v in cells.values()):
+        lines.append("")
+        lines.append(seed_means(cells))
+        print(lines[-1])
+    if overheads:
+        lines += ["", "What a command adds to the sweep's times (the median process time of an 8x8 render, 3 runs): "
+                  + "; ".join(f"{sc} {a:.2f} s (pt), {b:.2f} s (vsl)" for sc, a, b in overheads) + "."]
+        print(lines[-1])
+    if sweep_cal and run_cal:
+        # The sweep's times are its machine's: on a faster one every fixed
+        # configuration would do better at T than the sweep says.
+        med = lambda xs, i: statistics.median(x[i] for x in xs)
+        g_s, c_s, g_r, c_r = med(sweep_cal, 0), med(sweep_cal, 1), med(run_cal, 0), med(run_cal, 1)
+        lines += ["", f"Calibration samples (medians): the sweep's GPU {g_s:.2f} ns, CPU {c_s:.1f} ns; these runs' "
+                  f"GPU {g_r:.2f} ns, CPU {c_r:.1f} ns."]
+        if g_s > 0 and c_s > 0 and (abs(g_r / g_s - 1) > 0.15 or abs(c_r / c_s - 1) > 0.15):
+            lines[-1] += (f" They differ by more than 15 % (GPU {g_r / g_s:.2f}x, CPU {c_r / c_s:.2f}x): the sweep's "
+                          "times are another machine's, so rerun it here (`bash tools/tradeoff.sh`) before reading "
+                          "the ratios.")
         print(lines[-1])
     with open(args.out + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -174,14 +174,15 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   if (left <= 0.0)
     fail("--budget ", seconds, ": planning alone took ", plan.pilot_seconds, " s; give more time");
 
-  // margin: what a pass is planned to take, in predicted passes. VSL
-  // passes measure 0.7x to 2.3x their prediction, median 1.03x (the hall the
-  // most: docs/budget-model.md); planned at its prediction, a choice of two
-  // passes ran one and lost to a single pass of four times the lights.
+  // margin: what a pass is planned to take, in predicted passes; planned
+  // at its prediction, a choice of two passes ran one and lost to a single
+  // pass of four times the lights. Later passes are dropped when the last
+  // one ran long (time_limit_fits), and added when they ran short.
   // single: the margin of a plan of one pass, which cannot stop early if it
-  // runs long (the hall at 32x32 chose one 2,500-light pass with 1.33x its
-  // prediction left and ended at 1.11 T); later passes are dropped when the
-  // last one ran long (time_limit_fits).
+  // runs long: the most a pass measured over its prediction at 32x32 and
+  // 128x128 in the fit, 1.44x and 1.35x (docs/budget-model.md). 1.6, from
+  // before the probe timed the rows, left the hall at 2 s to the path
+  // tracer (20x the error of one 1,000-light pass) when its probe ran slow.
   // setup: what the first pass costs more than the others.
   auto add = [&](std::string name, RenderSettings s, double pass_seconds, double setup, double relmse_one_pass,
                  double exponent, double margin, double single) {
@@ -219,7 +220,7 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
           1e-9 * plan.gpu_calibration_ns * budget_model::kFirstPassSetup,
           use_vsl_pilot ? v.relmse_pilot_scale * plan.vsl_pass_variance
                         : v.relmse_scale * std::pow(plan.pt_pass_variance, budget_model::kPtVarianceExponent),
-          budget_model::kPassExponent, 1.3, 1.6);
+          budget_model::kPassExponent, 1.3, 1.45);
     }
   }
   for (std::size_t i = 1; i < plan.candidates.size(); ++i)
