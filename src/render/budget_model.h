@@ -48,7 +48,10 @@ inline constexpr VslPass kVslPasses[] = {
 // 6 s, the check (docs/budget.md) found 17 of 18 runs at 30 s within noise
 // of the best (11 in the run before, without it), but 9 of 18 at 8 s (11
 // before), where it took up to a tenth of the budget and the hall's one
-// pass then ended at 1.11 T. Four passes would give 1.81x: not worth the
+// pass then ended at 1.11 T. Rerun from 6 s against the sweep remade on
+// the check's machine: 12 of 18 at 8 s, against 13 from 15 s (the gallery
+// took the path tracer, but the tableau's seed 3 too, at 1.74x, and the
+// Cornell boxes' path tracer had less time). Four passes would give 1.81x: not worth the
 // hall's 0.8 s more. A cheaper pilot at every budget (250 lights, 30 rows
 // and columns, 1.90x held out; its first render the warm-up) was measured
 // and not kept: 26 of 54 within noise, and the tableau at 30 s took VSL in
