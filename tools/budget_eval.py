@@ -77,8 +77,9 @@ def process_overhead(scene, method, tmp, runs=3):
     """What running a configuration as a command adds to the sweep's time,
     which is render() inside one process (vsl-tradeoff, its Vulkan device
     and compiled pipelines shared by all its renders): the median whole
-    process time of a tiny render, which is start-up, scene load, the
-    pipelines' compilation and the outputs' writing (an upper bound)."""
+    process time of a tiny render: start-up, scene load, the pipelines'
+    compilation, a few milliseconds of rendering, and writing its outputs
+    (an 8x8 image's, less than a large one's)."""
     extra = ["--method", "pt", "--spp", "1"] if method == "pt" else ["--method", "vsl", "--lights", "100", "--rows", "16",
                                                                       "--cols", "10"]
     times = []
