@@ -91,6 +91,43 @@ def process_overhead(scene, method, tmp, runs=3):
     return statistics.median(times)
 
 
+def best_fixed(pts, T, oh, noise):
+    """The sweep's best configuration in T seconds as a command (oh: what a
+    command adds, per method): (name, relMSE, its SE, seeds)."""
+    e_pt, rel_pt = pt_at(pts, T - oh["pt"], 4096, noise > 0)
+    best = ("pt at T", e_pt, rel_pt * e_pt, next(p["n"] for p in pts if p["method"] == "pt"))
+    for p in pts:
+        if p["method"] != "pt" and p["seconds"] + oh["vsl"] <= T and p["relmse"] < best[1]:
+            best = (f"{p['method']} {p['label']}", p["relmse"], p["se"], p["n"])
+    return best
+
+
+def per_run_bound(best):
+    """A run is within noise of the best at or below this relMSE."""
+    return best[1] + 2 * max(best[2], 0.1 * best[1])
+
+
+def rescore(path, sweeps, tmp):
+    """The runs of an earlier docs/budget.md against the sweep in `sweeps`
+    and this machine's command overheads, as main() scores new runs."""
+    rows = [[c.strip() for c in line.strip().strip("|").split("|")] for line in open(path)
+            if line.startswith("| ") and not line.startswith("| scene")]
+    cells, hits, ratios, cache = defaultdict(list), 0, [], {}
+    for r in rows:
+        scene, T, e = r[0], float(r[1]), float(r[8])
+        if scene not in cache:
+            csv_path = os.path.join(sweeps, f"tradeoff-{scene}.csv")
+            cache[scene] = (sweep(csv_path), noise_of(csv_path), {m: process_overhead(scene, m, tmp) for m in ("pt", "vsl")})
+        pts, noise, oh = cache[scene]
+        best = best_fixed(pts, T, oh, noise)
+        hits += e <= per_run_bound(best)
+        ratios.append(e / best[1])
+        cells[(scene, T)].append((e, best))
+    print(f"{path}: {hits} of {len(rows)} runs within the sweep's noise of its best; relMSE over the best's: geometric "
+          f"mean {math.exp(statistics.fmean(math.log(max(x, 1e-12)) for x in ratios)):.2f}x")
+    print(seed_means(cells))
+
+
 def seed_means(cells):
     """Like with like: each (scene, T)'s runs, their mean over the seeds
     against the best's mean over the sweep's, within twice the standard
@@ -105,7 +142,7 @@ def seed_means(cells):
         se = statistics.stdev(es) / math.sqrt(len(es)) if len(es) > 1 else 0.0
         mean_hits += statistics.fmean(es) <= best[1] + 2 * max(math.hypot(se, best[2]), 0.1 * best[1])
         sd_best = best[2] * math.sqrt(best[3])
-        bound = best[1] + 2 * max(best[2], 0.1 * best[1])
+        bound = per_run_bound(best)
         self_runs += len(v)
         if sd_best > 0:
             self_misses += len(v) * 0.5 * math.erfc((bound - best[1]) / (sd_best * math.sqrt(2)))
@@ -123,7 +160,13 @@ def main():
     ap.add_argument("--seeds", default="1", help="each run once per --seed (the sweep's seeds are 1, 2, 3)")
     ap.add_argument("--out", default="docs/budget.md")
     ap.add_argument("--csv", help="also write the runs in the sweep's CSV form (method 'budget'), for the plots")
+    ap.add_argument("--rescore", metavar="BUDGET_MD", help="score an earlier check's runs (its docs/budget.md) "
+                    "against --sweeps as a new check would, and print the summary; runs nothing else")
     args = ap.parse_args()
+    if args.rescore:
+        with tempfile.TemporaryDirectory() as tmp:
+            rescore(args.rescore, args.sweeps, tmp)
+        return 0
     lines = ["# --budget against the tradeoff sweep", "",
              f"Made by `bash tools/budget.sh`: `vsl render SCENE --budget T --res {args.res}x{args.res} --pixel-centres` "
              "on each scene, timed from process start to exit, its relMSE against the sweep's reference "
@@ -161,13 +204,8 @@ def main():
                 st = json.load(open(js))
                 run_cal.append((st["budget"].get("gpu_calibration_ns", 0.0), st["budget"].get("cpu_calibration_ns", 0.0)))
                 passes = st.get("progressive", st.get("path_tracer", {})).get("passes", 0)
-                e_pt, rel_pt = pt_at(pts, T - oh["pt"], 4096, noise > 0)
-                best = ("pt at T", e_pt, rel_pt * e_pt, next(p["n"] for p in pts if p["method"] == "pt"))
-                for p in pts:
-                    if p["method"] != "pt" and p["seconds"] + oh["vsl"] <= T and p["relmse"] < best[1]:
-                        best = (f"{p['method']} {p['label']}", p["relmse"], p["se"], p["n"])
-                bound = best[1] + 2 * max(best[2], 0.1 * best[1])
-                within = e <= bound
+                best = best_fixed(pts, T, oh, noise)
+                within = e <= per_run_bound(best)
                 ok &= within
                 cands = st["budget"]["candidates"]
                 pred = next(c["relmse"] for c in cands if c["name"] == st["budget"]["chosen"])
