@@ -107,6 +107,13 @@ def per_run_bound(best):
     return best[1] + 2 * max(best[2], 0.1 * best[1])
 
 
+def summary(hits, ratios):
+    """How many runs were within noise, and their relMSE over the best's."""
+    return (f"{hits} of {len(ratios)} runs within the sweep's noise of its best; relMSE over the best's: geometric "
+            f"mean {math.exp(statistics.fmean(math.log(max(r, 1e-12)) for r in ratios)):.2f}x, median "
+            f"{statistics.median(ratios):.2f}x, worst {max(ratios):.2f}x")
+
+
 def rescore(path, sweeps, tmp):
     """The runs of an earlier docs/budget.md against the sweep in `sweeps`
     and this machine's command overheads, as main() scores new runs."""
@@ -123,8 +130,7 @@ def rescore(path, sweeps, tmp):
         hits += e <= per_run_bound(best)
         ratios.append(e / best[1])
         cells[(scene, T)].append((e, best))
-    print(f"{path}: {hits} of {len(rows)} runs within the sweep's noise of its best; relMSE over the best's: geometric "
-          f"mean {math.exp(statistics.fmean(math.log(max(x, 1e-12)) for x in ratios)):.2f}x")
+    print(f"{path}: {summary(hits, ratios)}.")
     print(seed_means(cells))
 
 
@@ -223,10 +229,7 @@ def main():
                              "luminance_ratio": metrics["luminance_ratio"], "device": st.get("device", ""),
                              "reference_relmse": noise if noise > 0 else ""})
     if ratios:
-        lines += ["", f"{hits} of {len(ratios)} runs within the sweep's noise of its best; relMSE over the best's: "
-                  f"geometric mean {math.exp(statistics.fmean(math.log(max(r, 1e-12)) for r in ratios)):.2f}x, median "
-                  f"{statistics.median(ratios):.2f}x, worst {max(ratios):.2f}x; time / T {min(fractions):.2f} to "
-                  f"{max(fractions):.2f}."]
+        lines += ["", f"{summary(hits, ratios)}; time / T {min(fractions):.2f} to {max(fractions):.2f}."]
         print(lines[-1])
     if any(len(v) > 1 for v in cells.values()):
         lines.append("")

@@ -51,8 +51,8 @@ inline constexpr VslPass kVslPasses[] = {
 // pass then ended at 1.11 T. Rerun from 6 s against the sweep remade on
 // the check's machine: 12 of 18 at 8 s, against 13 from 15 s (the gallery
 // took the path tracer, but the tableau's seed 3 too, at 1.74x, and the
-// Cornell boxes' path tracer had less time). Four passes would give 1.81x: not worth the
-// hall's 0.8 s more. A cheaper pilot at every budget (250 lights, 30 rows
+// Cornell boxes' path tracer had less time). Four passes would give
+// 1.81x: not worth the hall's 0.8 s more. A cheaper pilot at every budget (250 lights, 30 rows
 // and columns, 1.90x held out; its first render the warm-up) was measured
 // and not kept: 26 of 54 within noise, and the tableau at 30 s took VSL in
 // every seed (250 lights do not show its 10k-light passes' heavy tail);
