@@ -30,6 +30,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/metrics.h"
+#include "core/progress.h"
 #include "gpu/calibration.h"
 #include "gpu/context.h"
 #include "host/path_tracer.h"
@@ -58,7 +59,10 @@ struct Row {
   Metrics m;
 };
 
-Image path_traced(const Scene& scene, int res, int spp, std::uint64_t seed, double* seconds) {
+// label: shows the passes' progress (a reference half takes up to 25
+// minutes at 512x512); empty for the sweep's own timed runs.
+Image path_traced(const Scene& scene, int res, int spp, std::uint64_t seed, double* seconds,
+                  const std::string& label = "") {
   const auto t = Clock::now();
   const RayScene rays(scene);
   PathTracerOptions po;
@@ -66,7 +70,10 @@ Image path_traced(const Scene& scene, int res, int spp, std::uint64_t seed, doub
   po.spp = spp;
   po.seed = seed;
   po.pixel_positions = 1;
+  Progress progress(label, spp, label.empty());
+  po.on_progress = [&](int passes, int) { progress.update(passes); };
   Image img = path_trace(scene, rays, po).image;
+  progress.finish();
   *seconds = since(t);
   return img;
 }
@@ -137,9 +144,9 @@ int main(int argc, char** argv) {
       if (ref_spp < 2) fail("--ref-spp ", ref_spp, ": the reference needs two halves");
       double ta = 0, tb = 0;
       std::fprintf(stderr, "reference: path tracing 2 x %d passes at %dx%d...\n", ref_spp / 2, res, res);
-      const Image a = path_traced(scene, res, ref_spp / 2, 987654321, &ta);
+      const Image a = path_traced(scene, res, ref_spp / 2, 987654321, &ta, "reference: first half");
       write_exr(half_a, a, {{"vsl:scene", scene_name}, {"vsl:passes", std::to_string(ref_spp / 2)}});
-      const Image b = path_traced(scene, res, ref_spp / 2, 123456789, &tb);
+      const Image b = path_traced(scene, res, ref_spp / 2, 123456789, &tb, "reference: second half");
       write_exr(half_b, b, {{"vsl:scene", scene_name}, {"vsl:passes", std::to_string(ref_spp / 2)}});
       ref = average(a, b);
       ref_noise = half_difference_noise(a, b, ref);
