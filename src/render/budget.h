@@ -9,9 +9,9 @@
 //    resolution per side (16 pixels at least), timed, scaled by the
 //    pixels. A VSL pass: the model fitted to the tradeoff sweeps in the
 //    machine's own units (the GPU calibration sample for columns and
-//    shadow maps, the CPU one for light tracing and rows), so that it
-//    carries over to another device, scaled by the scene's pixels,
-//    triangles and lights.
+//    shadow maps; its fitted CPU term is zero), so that it carries over to
+//    another device, scaled by the scene's pixels, triangles and lights,
+//    plus its rows at the probe's seconds per (row, light) on the scene.
 //  - Error. The path tracer: the pilot's per-pixel variance over
 //    (mean^2 + 0.01), V, divided by the passes. Progressive VSL: one pass's
 //    relMSE p_c P, P the same measure over a VSL pilot's small renders,
