@@ -47,7 +47,7 @@ vec3 shade_column(ColumnLoop c, Receiver r, vec3 ng, LobeSampler lx, uint i, boo
   S.shadow = shadows[c.first + i].shadow;
   S.intensity = shadows[c.first + i].intensity;
   light_shadow_placement(L, c.light_frame, S);
-  // Visibility from the light's centre (METHOD.md section 2), first:
+  // Visibility from the light's centre (docs/method.md section 2), first:
   // one filtered lookup is far cheaper than the integral it can skip.
   // A light behind the receiver's own surface is shadowed by it: the
   // point is never offset through its surface (a leak through thin walls).

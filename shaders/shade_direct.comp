@@ -7,7 +7,7 @@
 
 // Direct lighting from a batch of shadow-mapped lights, accumulated into the
 // RGBA32F image. One invocation per pixel; the light loop stays inside the
-// shader (LIMITS.md: cheaper than one blended pass per light).
+// shader: on lavapipe a full-screen blended pass costs about 2 ms a draw.
 layout(local_size_x = CONFIG_PIXEL_GROUP, local_size_y = CONFIG_PIXEL_GROUP) in;
 
 layout(binding = SHADE_BIND_ACCUM, rgba32f) uniform image2D accum;

@@ -1,4 +1,4 @@
-// Chooses the VSL radius defaults by measurement (METHOD.md section 4).
+// Chooses the VSL radius defaults by measurement (docs/method.md section 4).
 //
 // At P camera-visible points of a scene, the indirect radiance from N VSLs
 // with radius s * (distance to the k-th nearest light) is compared with a

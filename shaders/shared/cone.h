@@ -1,5 +1,5 @@
 // Uniform sampling of the cone of directions that a sphere subtends.
-// METHOD.md section 9: 1 - cos(a) is formed as sin^2(a) / (1 + cos(a)) so
+// docs/method.md section 9: 1 - cos(a) is formed as sin^2(a) / (1 + cos(a)) so
 // that tiny cones keep their solid angle in float32 (never 0, so pdf != Inf).
 #ifndef VSL_SHARED_CONE_H
 #define VSL_SHARED_CONE_H

@@ -34,7 +34,7 @@
 #define VSL_STRATEGY_WIDTH 4.0
 
 // Below this alpha the GGX lobe is narrower than float32 can evaluate
-// stably (METHOD.md section 9); such surfaces are treated as this sharp.
+// stably (docs/method.md section 9); such surfaces are treated as this sharp.
 #define VSL_MIN_ALPHA 1e-4
 
 // Depth is reversed (1 at the near plane, toward 0 far away) with no far

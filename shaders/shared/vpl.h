@@ -1,4 +1,4 @@
-// The virtual point light (METHOD.md section 1): Phi F(w) / d^2, with the
+// The virtual point light (docs/method.md section 1): Phi F(w) / d^2, with the
 // baselines' options: diffuse-only emission and a clamp on the result.
 #ifndef VSL_SHARED_VPL_H
 #define VSL_SHARED_VPL_H

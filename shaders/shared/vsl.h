@@ -1,4 +1,4 @@
-// The virtual spherical light (METHOD.md sections 2 and 3): Phi spread over
+// The virtual spherical light (docs/method.md sections 2 and 3): Phi spread over
 // a sphere of radius r about p, integrated over the cone it subtends from x,
 //   L = Phi / (pi r^2) * Integral_cone F(w) dw,   F = f_x cos_x * lobe_p(-w),
 // estimated with three strategies (cone, BRDF at x, lobe at p) combined by

@@ -1,4 +1,4 @@
-// vsl lights: the virtual lights of a scene, summarised (METHOD.md 4 and 6).
+// vsl lights: the virtual lights of a scene, summarised (docs/method.md 4 and 6).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// The real light sources the light tracer emits from (METHOD.md section 6):
+// The real light sources the light tracer emits from (docs/method.md section 6):
 // their powers, the power-proportional choice among them, and emission
 // sampling (a start point, a direction and the bounce-0 virtual light).
 #pragma once

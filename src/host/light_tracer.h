@@ -1,4 +1,4 @@
-// Light tracing (METHOD.md section 6): paths from the real sources, in
+// Light tracing (docs/method.md section 6): paths from the real sources, in
 // proportion to their power, leave a virtual light at the source (bounce 0)
 // and at every surface vertex that can reflect (bounce >= 1).
 //

@@ -1,4 +1,4 @@
-// Matrix row-column sampling, the clustering step (METHOD.md section 5;
+// Matrix row-column sampling, the clustering step (docs/method.md section 5;
 // Hasan, Pellacini and Bala 2007): split the N columns of the reduced matrix
 // (R sampled pixels x N lights) into C clusters of small cost and pick one
 // weighted representative light per cluster, so that

@@ -1,4 +1,4 @@
-// VSL radii (METHOD.md section 4): r_i = scale * distance from light i to
+// VSL radii (docs/method.md section 4): r_i = scale * distance from light i to
 // its k-th nearest other light, found with a kd-tree over the positions, so
 // the radius follows the local density and shrinks as lights are added.
 #pragma once

@@ -1,4 +1,4 @@
-// Virtual lights made by the light tracer (METHOD.md sections 1 and 6): a
+// Virtual lights made by the light tracer (docs/method.md sections 1 and 6): a
 // record of where light arrived, from where, with how much power, and the
 // BRDF it leaves by. Bounce 0 records are direct samples on the sources.
 #pragma once

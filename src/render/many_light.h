@@ -1,4 +1,4 @@
-// The many-light frame (METHOD.md sections 2, 3, 5, 7), the orchestration of
+// The many-light frame (docs/method.md sections 2, 3, 5, 7), the orchestration of
 // its stages: virtual lights traced and sized on the host, MRCS rows (the
 // reduced matrix; render/rows.h, on the host by default), clustering on the
 // host, then the representatives' shadow maps and column shading with VSLs

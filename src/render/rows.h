@@ -1,4 +1,4 @@
-// MRCS rows (METHOD.md section 5): the reduced matrix, one value per (row,
+// MRCS rows (docs/method.md section 5): the reduced matrix, one value per (row,
 // light), the light's contribution at a sampled pixel's surface point times
 // its visibility. Two implementations of one definition:
 //  - host: Embree shadow rays, exact visibility, the shared C++ integral

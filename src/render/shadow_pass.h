@@ -1,5 +1,5 @@
 // Shadow maps for a batch of lights, in one render pass into a layered D32
-// array image (LIMITS.md): each view (cube face or orthographic map) picks
+// array image (Vulkan 1.2 shaderOutputLayer): each view (cube face or orthographic map) picks
 // its layer in the vertex shader from the instance index. Unculled, every
 // primitive is one draw instanced over the batch's views; culled
 // (cull_with), each view draws its own runs of surviving clusters

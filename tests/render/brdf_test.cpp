@@ -62,7 +62,7 @@ TEST(Brdf, GgxDistributionIsNormalised) {
   }
 }
 
-// METHOD.md section 9: the textbook denominator is 0 at alpha=1e-4, n.h=1 in
+// docs/method.md section 9: the textbook denominator is 0 at alpha=1e-4, n.h=1 in
 // float32. The form used here stays finite.
 TEST(Brdf, NarrowLobeStaysFinite) {
   const float d = ggx_d(0.0f, 0.0f, 1.0f, 1e-4f, 1e-4f);

@@ -1,4 +1,4 @@
-// The extremes suite (issue 8, METHOD.md section 9): each case renders with
+// The extremes suite (issue 8, docs/method.md section 9): each case renders with
 // the non-finite guard on (every stage must report zero NaN/Inf values) and
 // checks the behaviour documented in the README's robustness section:
 // radiance independent of scene scale, linear in light power, sane at
