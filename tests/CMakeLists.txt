@@ -35,3 +35,6 @@ add_test(NAME Farm.LocalClusterTilesPassesAndAKilledWorker
           --farm ${CMAKE_SOURCE_DIR}/tools/farm.py)
 set_tests_properties(Farm.LocalClusterTilesPassesAndAKilledWorker PROPERTIES
   ENVIRONMENT "VSL_VALIDATION=${VSL_TEST_VALIDATION}" TIMEOUT 300)
+# A generated doc's hand-written part lives beside its generator.
+add_test(NAME Docs.BenchNotesAreWhatTheGeneratorAppends
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs/bench_notes_test.py ${CMAKE_SOURCE_DIR})
