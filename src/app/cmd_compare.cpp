@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/false_colour.h"
 #include "core/image.h"
 #include "core/metrics.h"
 
@@ -15,6 +16,7 @@ namespace vsl {
 int cmd_compare(const Options& o) {
   if (!o.json.empty()) check_writable(o.json);
   if (!o.error_image.empty()) check_writable(o.error_image);
+  if (!o.diff_png.empty()) check_writable(o.diff_png);
   const Image img = read_exr(o.image);
   const Image ref = read_exr(o.reference);
   if (img.width != ref.width || img.height != ref.height)
@@ -51,6 +53,8 @@ int cmd_compare(const Options& o) {
               {{"vsl:command", command}, {"vsl:image", o.image}, {"vsl:reference", o.reference},
                {"vsl:errorMetric", "(x-r)^2/(r^2+0.01)"}});
   }
+  if (!o.diff_png.empty())
+    write_png_rgb8(o.diff_png, img.width, img.height, difference_picture(img, ref, o.diff_range));
 
   int status = 0;
   for (const auto& [name, limit] : o.fail_above) {

@@ -5,8 +5,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <map>
+#include <utility>
 
 #include "core/error.h"
 
@@ -289,6 +291,11 @@ std::string usage(const std::string& command) {
         "\n"
         "  --json FILE            write the metrics as JSON\n"
         "  --error-image FILE     write the per-channel (x-r)^2/(r^2+0.01) as an EXR\n"
+        "  --diff-png FILE        a picture of the bias: red where the image is brighter\n"
+        "                         than the reference, blue where darker, white where\n"
+        "                         equal; (x-r)/sqrt(r^2+0.01) on luminance, black where\n"
+        "                         the image is not finite\n"
+        "  --diff-range D         the difference at full colour (default 0.5)\n"
         "  --threshold T          per-pixel relative squared error for fraction_over\n"
         "                         (default 0.01)\n"
         "  --fail-above M=VALUE   exit with status 4 if metric M is above VALUE\n"
@@ -461,6 +468,8 @@ Options parse_options(int argc, const char* const* argv) {
     else if (a == "--radius-constant") o.radius_constant = parse_float(a, value(), 1e-9, 10.0);
     else if (a == "--json") o.json = value();
     else if (a == "--error-image") o.error_image = value();
+    else if (a == "--diff-png") o.diff_png = value();
+    else if (a == "--diff-range") o.diff_range = parse_float(a, value(), 1e-6, 1e6);
     else if (a == "--threshold") o.threshold = parse_double(a, value(), 0.0, std::numeric_limits<double>::max());
     else if (a == "--fail-above") o.fail_above.push_back(parse_fail_above(value()));
     else if (a == "--quiet" || a == "-q") r.quiet = true;
@@ -536,7 +545,12 @@ Options parse_options(int argc, const char* const* argv) {
     fail("merge: expected OUT.exr and at least one PART.exr (try 'vsl help merge')");
   if (o.command == "compare" && !o.help) {
     if (o.reference.empty()) fail("compare: expected IMAGE and REFERENCE (try 'vsl help compare')");
-    if (!o.json.empty() && o.json == o.error_image) fail("--json and --error-image name the same file '", o.json, "'");
+    const std::pair<const char*, const std::string*> outs[] = {
+        {"--json", &o.json}, {"--error-image", &o.error_image}, {"--diff-png", &o.diff_png}};
+    for (std::size_t i = 0; i < std::size(outs); ++i)
+      for (std::size_t j = i + 1; j < std::size(outs); ++j)
+        if (!outs[i].second->empty() && *outs[i].second == *outs[j].second)
+          fail(outs[i].first, " and ", outs[j].first, " name the same file '", *outs[i].second, "'");
   }
   if (o.command == "view" && !o.help) {
     if (!o.given.count("--res")) r.width = 1280, r.height = 720;

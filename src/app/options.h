@@ -61,6 +61,8 @@ struct Options {
   std::string reference;                                   // REFERENCE
   std::vector<std::string> parts;                          // vsl merge OUT PARTS...
   std::string error_image;                                 // --error-image
+  std::string diff_png;                                    // --diff-png
+  float diff_range = 0.5f;                                 // --diff-range
   double threshold = kDefaultErrorThreshold;               // --threshold (fraction_over)
   std::vector<std::pair<std::string, double>> fail_above;  // --fail-above METRIC=VALUE, in order
   std::vector<std::string> args;  // the command line as given, for metadata

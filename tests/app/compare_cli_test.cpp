@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -77,6 +79,38 @@ TEST_F(CompareCli, WritesTheErrorImage) {
   const float want[6] = {float(1.0 / 1.01), 0, 0, 0, 0, 100.0f};
   for (int p = 0; p < 2; ++p)
     for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(e.at(p, 0)[c], want[p * 3 + c]) << p << " " << c;
+}
+
+// The PNG's size from its IHDR chunk (bytes 16-23, big-endian).
+std::pair<int, int> png_size(const std::string& path) {
+  const std::string b = vsl::test::read_bytes(path);
+  if (b.size() < 24 || b.compare(1, 3, "PNG") != 0) return {0, 0};
+  auto be = [&](int at) {
+    return int((unsigned char)b[at]) << 24 | int((unsigned char)b[at + 1]) << 16 | int((unsigned char)b[at + 2]) << 8 |
+           int((unsigned char)b[at + 3]);
+  };
+  return {be(16), be(20)};
+}
+
+TEST_F(CompareCli, WritesTheDifferencePicture) {
+  // Its colours are tested in FalseColour.*; here the command writes it,
+  // refuses a bad range or a clash of outputs, and never clobbers on failure.
+  const std::string png = dir_ / "diff.png";
+  auto r = run_vsl("compare " + pair() + " --diff-png " + png + " --diff-range 0.25");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(png_size(png), (std::pair<int, int>{2, 1}));
+  const std::string before = vsl::test::read_bytes(png);
+  expect_one_line_error(run_vsl("compare " + pair() + " --diff-png " + png + " --diff-range 0"), "--diff-range");
+  expect_one_line_error(run_vsl("compare " + pair() + " --diff-png " + png + " --json " + png),
+                        "--json and --diff-png name the same file");
+  expect_one_line_error(run_vsl("compare " + pair() + " --diff-png " + png + " --error-image " + png),
+                        "--error-image and --diff-png name the same file");
+  expect_one_line_error(run_vsl("compare " + pair() + " --diff-png /nonexistent-dir/d.png"), "/nonexistent-dir/d.png");
+  expect_one_line_error(run_vsl("compare " + image_ + " " + dir_ / "missing.exr" + " --diff-png " + png), "missing.exr");
+  EXPECT_EQ(vsl::test::read_bytes(png), before);
+  EXPECT_EQ(dir_.entries().size(), 3u);  // img, ref, diff: no temporaries left
+  // Only compare takes it.
+  expect_one_line_error(run_vsl("render cornell --diff-png " + png), "--diff-png");
 }
 
 TEST_F(CompareCli, FailAboveExitsWithFour) {
@@ -154,6 +188,7 @@ TEST_F(CompareCli, Help) {
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("--fail-above"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("--error-image"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--diff-png"), std::string::npos) << r.output;
   }
   EXPECT_NE(run_vsl("--help").output.find("compare"), std::string::npos);
 }
