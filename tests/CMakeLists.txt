@@ -38,3 +38,5 @@ set_tests_properties(Farm.LocalClusterTilesPassesAndAKilledWorker PROPERTIES
 # A generated doc's hand-written part lives beside its generator.
 add_test(NAME Docs.BenchNotesAreWhatTheGeneratorAppends
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs/bench_notes_test.py ${CMAKE_SOURCE_DIR})
+add_test(NAME Docs.BudgetCheckScalesTheSweepToTheRunsSpeed
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs/budget_eval_test.py ${CMAKE_SOURCE_DIR})

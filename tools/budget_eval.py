@@ -7,7 +7,10 @@ T; its relMSE against the sweep's cached reference; and the best fixed
 configuration of the sweep at T: the path tracer's relMSE interpolated
 log-log at T (extrapolated 1/t past its runs), every other configuration
 whose median time is at most T (the path tracer's first point is one pass,
-whose relMSE over 4,096 is the reference's own noise). "Within noise": the run's relMSE is at most
+whose relMSE over 4,096 is the reference's own noise), with the sweep's
+times scaled to the run's own calibration samples (at_speed), so that a
+machine faster or slower today than on the sweep's day does not move the
+verdict. "Within noise": the run's relMSE is at most
 the best's plus twice the best's standard error over the sweep's seeds
 (at least 10 % of it).
 """
@@ -16,6 +19,7 @@ import csv
 import json
 import math
 import os
+import re
 import statistics
 import subprocess
 import sys
@@ -91,6 +95,22 @@ def process_overhead(scene, method, tmp, runs=3):
     return statistics.median(times)
 
 
+def at_speed(pts, gpu_ratio, cpu_ratio):
+    """The sweep's points timed as on a machine whose calibration samples
+    take these multiples of the sweep's: the path tracer's times (the host's
+    threads) by the CPU ratio, the others' (mostly the GPU's columns and
+    shadow maps) by the GPU ratio. A ratio of 0 or less leaves them."""
+    def scale(p):
+        r = cpu_ratio if p["method"] == "pt" else gpu_ratio
+        return dict(p, seconds=p["seconds"] * r) if r > 0 else p
+    return [scale(p) for p in pts]
+
+
+def speed_ratios(run, swept):
+    """(GPU, CPU) calibration ns of a run over the sweep's; 0 where unknown."""
+    return tuple(r / s if r > 0 and s > 0 else 0.0 for r, s in zip(run, swept))
+
+
 def best_fixed(pts, T, oh, noise):
     """The sweep's best configuration in T seconds as a command (oh: what a
     command adds, per method): (name, relMSE, its SE, seeds)."""
@@ -117,14 +137,22 @@ def summary(hits, ratios):
 def rescore(path, sweeps, tmp):
     """The runs of an earlier docs/budget.md against the sweep in `sweeps`
     and this machine's command overheads, as main() scores new runs."""
-    rows = [[c.strip() for c in line.strip().strip("|").split("|")] for line in open(path)
+    lines = open(path).read().splitlines()
+    rows = [[c.strip() for c in line.strip().strip("|").split("|")] for line in lines
             if line.startswith("| ") and not line.startswith("| scene")]
+    # The runs' calibration medians, from the check's own line about them.
+    run_cal = (0.0, 0.0)
+    for line in lines:
+        m = re.search(r"these runs' GPU ([0-9.]+) ns, CPU ([0-9.]+) ns", line)
+        if m:
+            run_cal = (float(m.group(1)), float(m.group(2)))
     cells, hits, ratios, cache = defaultdict(list), 0, [], {}
     for r in rows:
         scene, T, e = r[0], float(r[1]), float(r[8])
         if scene not in cache:
             csv_path = os.path.join(sweeps, f"tradeoff-{scene}.csv")
-            cache[scene] = (sweep(csv_path), noise_of(csv_path), {m: process_overhead(scene, m, tmp) for m in ("pt", "vsl")})
+            cache[scene] = (at_speed(sweep(csv_path), *speed_ratios(run_cal, calibrations(csv_path))), noise_of(csv_path),
+                            {m: process_overhead(scene, m, tmp) for m in ("pt", "vsl")})
         pts, noise, oh = cache[scene]
         best = best_fixed(pts, T, oh, noise)
         hits += e <= per_run_bound(best)
@@ -178,8 +206,9 @@ def main():
              "on each scene, timed from process start to exit, its relMSE against the sweep's reference "
              f"(`{args.sweeps}/`, `bash tools/tradeoff.sh`; less the reference's own noise where the sweep measured it), "
              "and the best fixed configuration of that sweep at T, run as a command: the sweep times render() in one "
-             "process, so each of its times gets what a process adds, measured per scene "
-             "(see tools/budget_eval.py and the line under the table). The model is in docs/budget-model.md.", "",
+             "process, so each of its times gets what a process adds, measured per scene, and is scaled to the "
+             "run's own calibration samples (see tools/budget_eval.py and the lines under the table). The model is in "
+             "docs/budget-model.md.", "",
              "| scene | T (s) | seed | choice | predicted relMSE (best other) | passes | time (s) | time / T | relMSE | "
              "best fixed at T | its relMSE | ratio | within noise |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -210,7 +239,8 @@ def main():
                 st = json.load(open(js))
                 run_cal.append((st["budget"].get("gpu_calibration_ns", 0.0), st["budget"].get("cpu_calibration_ns", 0.0)))
                 passes = st.get("progressive", st.get("path_tracer", {})).get("passes", 0)
-                best = best_fixed(pts, T, oh, noise)
+                # The fixed configurations at the speed this run planned with.
+                best = best_fixed(at_speed(pts, *speed_ratios(run_cal[-1], sweep_cal[-1])), T, oh, noise)
                 within = e <= per_run_bound(best)
                 ok &= within
                 cands = st["budget"]["candidates"]
@@ -246,10 +276,12 @@ def main():
         g_s, c_s, g_r, c_r = med(sweep_cal, 0), med(sweep_cal, 1), med(run_cal, 0), med(run_cal, 1)
         lines += ["", f"Calibration samples (medians): the sweep's GPU {g_s:.2f} ns, CPU {c_s:.1f} ns; these runs' "
                   f"GPU {g_r:.2f} ns, CPU {c_r:.1f} ns."]
+        lines[-1] += (" Each run's best fixed configuration is the sweep's with its times scaled to that run's "
+                      "own calibration samples (the path tracer's by the CPU's, the others' by the GPU's).")
         if g_s > 0 and c_s > 0 and (abs(g_r / g_s - 1) > 0.15 or abs(c_r / c_s - 1) > 0.15):
-            lines[-1] += (f" They differ by more than 15 % (GPU {g_r / g_s:.2f}x, CPU {c_r / c_s:.2f}x): the sweep's "
-                          "times are another machine's, so rerun it here (`bash tools/tradeoff.sh`) before reading "
-                          "the ratios.")
+            lines[-1] += (f" They differ by more than 15 % (GPU {g_r / g_s:.2f}x, CPU {c_r / c_s:.2f}x), so the "
+                          "scaling carries much of the comparison; a sweep rerun here (`bash tools/tradeoff.sh`) "
+                          "is the firmer check.")
         print(lines[-1])
     with open(args.out + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")

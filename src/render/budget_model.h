@@ -68,8 +68,9 @@ inline constexpr double kPtVarianceExponent = 0.558;
 // median the geometric fits give, each VSL prediction times exp(s^2 / 2)
 // (s: the held-out log error, 0.953 for the V model and 0.675 for one
 // run's pilot, with the pass exponents' spread, 0.082, times ln(passes)):
-// against the same sweep in one sitting, 18 of 54 within noise against 20,
-// geometric mean 1.41x against 1.29x. Its six changed choices went to the
+// against the same sweep in one sitting, 22 of 54 within noise against 29
+// (the sweep scaled to the runs' speed; 18 against 20 unscaled), geometric
+// mean 1.31x against 1.22x. Its six changed choices went to the
 // path tracer at 2 s (cornell-glossy, cornell: worse in five of six); the
 // misses it aimed at (the gallery at 8 s, the tableau at 30 s) are 2-6x
 // under-predictions, which a 1.26-1.57x factor does not reach.
