@@ -4,7 +4,8 @@
 # progressive passes at radius scale 2 (the default) and 1 against the
 # sweep's 128x128 reference (build/tradeoff/, made here if missing: a few
 # minutes a scene), side by side in docs/images/bias-SCENE.png; prints each
-# image's relMSE less the reference's own noise. About 10 minutes.
+# image's relMSE less the reference's own noise. About 4 minutes with the
+# references cached.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/build.sh > /dev/null
