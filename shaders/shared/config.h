@@ -23,15 +23,16 @@
 #define VSL_FACING_MARGIN 1e-3
 // Hard cap on iterations per (point, light): bounds the shader's loop.
 #define VSL_MAX_SAMPLES 64
-// When the cone is this much narrower than both lobes, F is nearly constant
-// over it: uniform cone samples alone have almost no variance, while the
-// two BRDF strategies would land in the cone a fraction ~ this of the time.
-// Only the cone strategy runs then (still unbiased, 3x cheaper).
-#define VSL_CONE_ONLY 0.05
-
 // A BRDF strategy runs only while the cone is at least 1 / this of its
-// lobe's solid angle (shared/vsl.h).
+// lobe's solid angle (shared/vsl.h): a wider lobe lands in the cone rarely.
 #define VSL_STRATEGY_WIDTH 4.0
+// When the cone is this much narrower than both lobes, only the cone
+// strategy runs (uniform cone samples; still unbiased). It is exactly where
+// no BRDF strategy would run either, so the balance heuristic there would be
+// the same samples at the same weights by a costlier path (at 0.05 the pairs
+// between took the full loop for the same value, up to rounding;
+// docs/bench.md).
+#define VSL_CONE_ONLY (1.0 / VSL_STRATEGY_WIDTH)
 
 // Below this alpha the GGX lobe is narrower than float32 can evaluate
 // stably (docs/method.md section 9); such surfaces are treated as this sharp.

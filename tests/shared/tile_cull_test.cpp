@@ -243,4 +243,54 @@ TEST(TileCull, ConeOnlyPairsTakeTheConeOnlyPathAtEveryPixel) {
               could, balance);
 }
 
+// The balance heuristic runs exactly where a BRDF strategy does: never
+// with the cone's samples alone (the same value as the lean loop's, at the
+// full loop's cost), and never cone-only where a lobe narrow enough to
+// sample would have lowered the variance.
+TEST(TileCull, BalanceHeuristicExactlyWhereABrdfStrategyRuns) {
+  Pcg32 rng(41, 3);
+  int sphere_pairs = 0, balanced = 0, alone = 0, dropped = 0;
+  for (int t = 0; t < 400; ++t) {
+    std::vector<Pixel> px = random_tile(rng, t % 3);
+    const vec3 centre = px[0].x;
+    const int kind = int(rng.uniform() * 5.0f) % 5;
+    const float dist = 0.02f * std::pow(200.0f, rng.uniform());
+    const vec3 p = centre + dist * normalize(px[0].ng + 0.8f * unit(rng));
+    VslLight L = light(p, normalize(centre - p + 0.3f * dist * unit(rng)), kind, 0.05f * rng.uniform() + 1e-3f);
+    const BrdfParams lb = random_brdf(rng);
+    L.base = vec4(lb.base_color, 0.0f);
+    L.w_in = vec4(L.n_kind.x, L.n_kind.y, L.n_kind.z, lb.metallic);
+    L.phi = vec4(1.0f, 1.0f, 1.0f, std::sqrt(lb.alpha_b));
+    L.specular = vec4(1.0f, 1.0f, 1.0f, lb.dielectric_f90);
+    L.extra = vec4(1.5f, 1.0f, 1.0f, 1.0f);
+    L.tangent = vec4(normalize(cross(vec3(L.n_kind), vec3(0.3f, 0.5f, 0.8f))), 0.0f);
+    const LightEval e = light_eval(L);
+    if (kind == VL_DIRECTIONAL) continue;
+    for (const Pixel& q : px) {
+      Receiver r{};
+      r.x = q.x;
+      r.brdf = random_brdf(rng);
+      r.frame = make_frame(q.ng, vec3(0.3f, 0.5f, 0.8f), 1.0f, 0.0f);
+      r.w_o = normalize(q.ng + 0.5f * unit(rng));
+      vec3 axis;
+      const float sin2 = vsl_cone(r, L, axis);
+      if (!(sin2 > float(VSL_FAR_SIN2))) continue;
+      ++sphere_pairs;
+      // vsl_contribution's own tests for each strategy.
+      const float omega = cone_solid_angle(sin2);
+      const bool use_x = omega * float(VSL_STRATEGY_WIDTH) >= receiver_lobe(r).width;
+      const bool use_p = light_has_brdf(e.kind) && omega * float(VSL_STRATEGY_WIDTH) >= lobe_solid_angle(e.brdf);
+      const bool bal = vsl_balance(receiver_lobe(r).width, e, sin2);
+      balanced += bal ? 1 : 0;
+      alone += bal && !use_x && !use_p ? 1 : 0;
+      dropped += !bal && (use_x || use_p) ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(alone, 0) << "pairs combining the strategies with the cone's alone, of " << sphere_pairs;
+  EXPECT_EQ(dropped, 0) << "cone-only pairs that a BRDF strategy would have served, of " << sphere_pairs;
+  // Both kinds occur.
+  EXPECT_GT(balanced, sphere_pairs / 10) << "of " << sphere_pairs;
+  EXPECT_LT(balanced, sphere_pairs * 9 / 10) << "of " << sphere_pairs;
+}
+
 }  // namespace
