@@ -174,6 +174,17 @@ BrdfParams random_brdf(Pcg32& rng) {
   return make_brdf_params(vec3(0.7f), metallic, roughness, 0.0f, 1.5f, specular, vec3(1.0f));
 }
 
+// A light's own random BRDF, packed as light_eval reads it.
+void give_random_brdf(VslLight& L, Pcg32& rng) {
+  const BrdfParams lb = random_brdf(rng);
+  L.base = vec4(lb.base_color, 0.0f);
+  L.w_in = vec4(L.n_kind.x, L.n_kind.y, L.n_kind.z, lb.metallic);
+  L.phi = vec4(1.0f, 1.0f, 1.0f, std::sqrt(lb.alpha_b));
+  L.specular = vec4(1.0f, 1.0f, 1.0f, lb.dielectric_f90);
+  L.extra = vec4(1.5f, 1.0f, 1.0f, 1.0f);
+  L.tangent = vec4(normalize(cross(vec3(L.n_kind), vec3(0.3f, 0.5f, 0.8f))), 0.0f);
+}
+
 TEST(TileCull, ConeOnlyPairsTakeTheConeOnlyPathAtEveryPixel) {
   Pcg32 rng(23, 9);
   int pairs = 0, cone = 0, balance = 0, could = 0, wrong = 0, differ = 0;
@@ -196,13 +207,7 @@ TEST(TileCull, ConeOnlyPairsTakeTheConeOnlyPathAtEveryPixel) {
       const vec3 p = centre + dist * normalize(px[0].ng + 0.8f * unit(rng));
       const float radius = rng.uniform() < 0.1f ? 0.0f : 0.05f * rng.uniform();
       VslLight L = light(p, normalize(centre - p + 0.3f * dist * unit(rng)), kind, radius);
-      const BrdfParams lb = random_brdf(rng);
-      L.base = vec4(lb.base_color, 0.0f);
-      L.w_in = vec4(L.n_kind.x, L.n_kind.y, L.n_kind.z, lb.metallic);
-      L.phi = vec4(1.0f, 1.0f, 1.0f, std::sqrt(lb.alpha_b));
-      L.specular = vec4(1.0f, 1.0f, 1.0f, lb.dielectric_f90);
-      L.extra = vec4(1.5f, 1.0f, 1.0f, 1.0f);
-      L.tangent = vec4(normalize(cross(vec3(L.n_kind), vec3(0.3f, 0.5f, 0.8f))), 0.0f);
+      give_random_brdf(L, rng);
       const LightEval e = light_eval(L);
       const bool flagged = tile_cone_only(b, L, lobe_solid_angle(light_brdf(L)));
       bool any_balance = false;
@@ -257,13 +262,7 @@ TEST(TileCull, BalanceHeuristicExactlyWhereABrdfStrategyRuns) {
     const float dist = 0.02f * std::pow(200.0f, rng.uniform());
     const vec3 p = centre + dist * normalize(px[0].ng + 0.8f * unit(rng));
     VslLight L = light(p, normalize(centre - p + 0.3f * dist * unit(rng)), kind, 0.05f * rng.uniform() + 1e-3f);
-    const BrdfParams lb = random_brdf(rng);
-    L.base = vec4(lb.base_color, 0.0f);
-    L.w_in = vec4(L.n_kind.x, L.n_kind.y, L.n_kind.z, lb.metallic);
-    L.phi = vec4(1.0f, 1.0f, 1.0f, std::sqrt(lb.alpha_b));
-    L.specular = vec4(1.0f, 1.0f, 1.0f, lb.dielectric_f90);
-    L.extra = vec4(1.5f, 1.0f, 1.0f, 1.0f);
-    L.tangent = vec4(normalize(cross(vec3(L.n_kind), vec3(0.3f, 0.5f, 0.8f))), 0.0f);
+    give_random_brdf(L, rng);
     const LightEval e = light_eval(L);
     if (kind == VL_DIRECTIONAL) continue;
     for (const Pixel& q : px) {
