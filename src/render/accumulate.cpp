@@ -57,9 +57,15 @@ Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, Gbuf
       shadow.record(cb, batch.first_view, batch.view_count, batch.layer_count);
       timer.end(cb);
       for (int sample = 0; sample < s.spp; ++sample) {
-        timer.begin(cb, "gbuffer");
-        gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, gbuffer_jitter(s, sample)), gbuffer_area);
-        timer.end(cb);
+        // With one sample the first batch's G-buffer serves every batch (no
+        // pass between writes it); with more, each batch redraws each
+        // sample's jittered one.
+        const bool redraw = bi == 0 || s.spp > 1;
+        if (redraw) {
+          timer.begin(cb, "gbuffer");
+          gbuffer.record(cb, camera_view_proj(cam, s.width, s.height, gbuffer_jitter(s, sample)), gbuffer_area);
+          timer.end(cb);
+        }
         shader::ShadePush push{};
         push.camera = glm::vec4(cam.position, 1.0f / float(s.spp));
         push.first_light = batch.first_light;
@@ -77,7 +83,7 @@ Image accumulate(Context& ctx, const Scene& scene, const RenderSettings& s, Gbuf
         push.vsl_multiplier = s.vsl_samples;
         push.origin_x = uint32_t(area.offset.x), push.origin_y = uint32_t(area.offset.y);
         timer.begin(cb, desc.shade_stage);
-        desc.shade(cb, push, area);
+        desc.shade(cb, push, area, redraw);
         timer.end(cb);
         // This sample's writes are seen by the next one, and by the readback.
         memory_barrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,

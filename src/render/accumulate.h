@@ -1,7 +1,8 @@
 // The frame loop both renderers share: the accumulation image is cleared;
 // then for each light batch its shadow maps are drawn, and for each of the
-// --spp jittered samples the G-buffer is rasterized and a shading dispatch
-// adds the batch's light (weighted 1/spp) into the image.
+// --spp jittered samples the G-buffer is rasterized (once in all at --spp 1)
+// and a shading dispatch adds the batch's light (weighted 1/spp) into the
+// image.
 #pragma once
 
 #include <functional>
@@ -24,7 +25,9 @@ struct AccumulateDesc {
   bool add_emission = true;  // emitters seen by the camera, added once
   // Records one shading dispatch over `area` (the --crop window); `push` is
   // filled in for the batch and sample, its origin at the area's corner.
-  std::function<void(VkCommandBuffer, const shader::ShadePush&, const VkRect2D& area)> shade;
+  // new_gbuffer: the G-buffer was drawn since the last call (always the
+  // first; with --spp 1 only the first), so what is derived from it is stale.
+  std::function<void(VkCommandBuffer, const shader::ShadePush&, const VkRect2D& area, bool new_gbuffer)> shade;
 };
 
 // The --crop window as a render area.

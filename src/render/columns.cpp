@@ -148,7 +148,7 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   desc.shadow_resolution = res;
   desc.add_emission = !s.indirect_only;  // emitters seen directly are not indirect light
   const glm::vec4 light_frame = light_shadow_frame(scene);
-  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& batch_push, const VkRect2D& area) {
+  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& batch_push, const VkRect2D& area, bool new_gbuffer) {
     const uint32_t w = area.extent.width, h = area.extent.height;
     // The window starts at the batch's first light rounded down to a step;
     // the shader indexes it from there. Offsets in binding order (7, 10, 14).
@@ -160,7 +160,7 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
     push.area_w = w, push.area_h = h;
     const std::vector<uint32_t> offsets = {uint32_t(base * sizeof(shader::VslLight)), uint32_t(base * sizeof(GpuLight)),
                                            uint32_t(base * sizeof(shader::PackedLightEval))};
-    cull.record(cb, push, offsets[0], s.light_cull);  // the same lights window
+    cull.record(cb, push, offsets[0], s.light_cull, new_gbuffer);  // the same lights window
     if (raster) fullscreen->record(cb, &push, area, offsets);
     else kernel->dispatch(cb, &push, offsets, (w + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP,
                           (h + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);

@@ -70,7 +70,7 @@ RenderResult render_direct(Context& ctx, const Scene& scene, const RenderSetting
 
   AccumulateDesc desc;
   desc.shadow_resolution = uint32_t(s.shadow_resolution);
-  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push, const VkRect2D& area) {
+  desc.shade = [&](VkCommandBuffer cb, const shader::ShadePush& push, const VkRect2D& area, bool) {
     shade.dispatch(cb, &push, (area.extent.width + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP,
                    (area.extent.height + CONFIG_PIXEL_GROUP - 1) / CONFIG_PIXEL_GROUP);
   };

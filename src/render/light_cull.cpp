@@ -73,7 +73,8 @@ std::uint64_t TileCull::pairs_kept() const { return count(0); }
 std::uint64_t TileCull::pairs() const { return count(1); }
 std::uint64_t TileCull::pairs_cone_only() const { return count(2); }
 
-void TileCull::record(VkCommandBuffer cb, const shader::ShadePush& push, uint32_t lights_offset, bool enabled) const {
+void TileCull::record(VkCommandBuffer cb, const shader::ShadePush& push, uint32_t lights_offset, bool enabled,
+                      bool bound) const {
   shader::ShadePush p = push;
   p.light_cull = enabled ? 1u : 0u;
   const uint32_t t0x = p.origin_x / TILE_SIZE, t0y = p.origin_y / TILE_SIZE;
@@ -82,9 +83,11 @@ void TileCull::record(VkCommandBuffer cb, const shader::ShadePush& push, uint32_
   // The last batch's shading has read the masks (an execution dependency suffices).
   vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
                        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 0, nullptr);
-  bounds_kernel_.dispatch(cb, &p, t1x - t0x, t1y - t0y);
-  memory_barrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+  if (bound) {
+    bounds_kernel_.dispatch(cb, &p, t1x - t0x, t1y - t0y);
+    memory_barrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+  }
   const uint32_t tiles = (t1x - t0x) * (t1y - t0y);
   const std::vector<uint32_t> offsets{lights_offset};
   cull_kernel_.dispatch(cb, &p, offsets, (tiles + CONFIG_ITEM_GROUP - 1) / CONFIG_ITEM_GROUP);

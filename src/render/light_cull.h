@@ -39,10 +39,12 @@ class TileCull {
   // Of those kept, the pairs shaded by the cone-only loop.
   std::uint64_t pairs_cone_only() const;
 
-  // Both passes for the batch and --crop window in `push` (first_light
+  // The passes for the batch and --crop window in `push` (first_light
   // relative to the window at lights_offset bytes), then a barrier to the
-  // shading pass. enabled = false sets every bit.
-  void record(VkCommandBuffer cb, const shader::ShadePush& push, uint32_t lights_offset, bool enabled) const;
+  // shading pass: the tiles' bounds when bound (the G-buffer is new), then
+  // the masks. enabled = false sets every bit.
+  void record(VkCommandBuffer cb, const shader::ShadePush& push, uint32_t lights_offset, bool enabled,
+              bool bound) const;
 
  private:
   static constexpr std::size_t kCounts = 3;  // per tile: kept, all, cone-only (tile_cull.comp)

@@ -114,7 +114,11 @@ struct RenderSettings {
   float shadow_simplify = 1e-4f;
   bool shadow_cull = true;     // draw only the clusters each shadow view can see (render/shadow_clusters.h)
   bool light_cull = true;      // columns: shade only the lights each screen tile may receive, cone-only ones by the lean loop (render/light_cull.h)
-  std::size_t shadow_memory = std::size_t(256) << 20;  // bytes of shadow maps per batch
+  // Bytes of shadow maps per batch. On lavapipe the first touch of fresh
+  // device memory is slow (a VM faults in every page), and more, smaller
+  // batches reuse one image: 64 MiB drew the default render's maps in half
+  // the time of 256 (docs/bench.md).
+  std::size_t shadow_memory = std::size_t(64) << 20;
   bool quiet = false;
   bool check = false;  // --check: count NaN/Inf after each stage (RenderStats::nonfinite)
 };
