@@ -278,11 +278,25 @@ Context::Context(const ContextOptions& opts) {
 Context::~Context() { release(); }
 
 std::shared_ptr<void> Context::cached(const std::string& key, const std::function<std::shared_ptr<void>()>& make) {
-  auto it = cache_.find(key);
-  if (it != cache_.end()) return it->second;
-  std::shared_ptr<void> v = make();
-  cache_.emplace(key, v);
-  return v;
+  std::unique_lock<std::mutex> lock(cache_mutex_);
+  if (auto it = cache_.find(key); it != cache_.end()) {
+    const std::shared_future<std::shared_ptr<void>> made = it->second;
+    lock.unlock();
+    return made.get();  // waits while another thread makes it
+  }
+  std::promise<std::shared_ptr<void>> making;
+  cache_.emplace(key, making.get_future().share());
+  lock.unlock();
+  try {
+    std::shared_ptr<void> v = make();
+    making.set_value(v);
+    return v;
+  } catch (...) {
+    making.set_exception(std::current_exception());
+    lock.lock();
+    cache_.erase(key);
+    throw;
+  }
 }
 
 void Context::release() {

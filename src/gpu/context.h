@@ -6,8 +6,10 @@
 
 #include <atomic>
 #include <functional>
+#include <future>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -71,7 +73,10 @@ class Context {
 
   // Objects kept for the context's lifetime and shared by key: compiled
   // compute pipelines, which lavapipe takes most of a small render to build
-  // (the viewer renders many frames on one context).
+  // (the viewer renders many frames on one context). Safe from several
+  // threads (a pipeline is built on one while the host traces rows): a key
+  // being made on one is waited for on another, and made again after a
+  // failure.
   std::shared_ptr<void> cached(const std::string& key, const std::function<std::shared_ptr<void>()>& make);
 
  private:
@@ -96,7 +101,8 @@ class Context {
   bool validation_ = false;
   bool indirect_draws_ = false;
   std::atomic<int> messages_{0};
-  std::map<std::string, std::shared_ptr<void>> cache_;
+  std::mutex cache_mutex_;
+  std::map<std::string, std::shared_future<std::shared_ptr<void>>> cache_;
   VkResult fault_ = VK_SUCCESS;  // injected by VSL_FAULT (tests)
   long fault_after_ = 1;
   long submits_ = 0;

@@ -17,12 +17,11 @@ bool FullscreenPass::supported(Context& ctx) {
   return (fp.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT) != 0;
 }
 
-FullscreenPass::FullscreenPass(Context& ctx, const uint32_t* frag_spv, std::size_t frag_bytes,
-                               const std::vector<Kernel::Binding>& bindings, uint32_t push_bytes, Specialization* spec,
-                               VkImageView target, uint32_t width, uint32_t height)
-    : push_bytes_(push_bytes), width_(width), height_(height) {
+std::shared_ptr<FullscreenPass::Compiled> FullscreenPass::compile(Context& ctx, const uint32_t* frag_spv,
+                                                                  std::size_t frag_bytes,
+                                                                  const std::vector<Kernel::Binding>& bindings,
+                                                                  uint32_t push_bytes, Specialization* spec) {
   std::vector<VkDescriptorSetLayoutBinding> b;
-  std::map<VkDescriptorType, uint32_t> counts;
   std::ostringstream key;
   key << "fullscreen " << reinterpret_cast<std::uintptr_t>(frag_spv) << " " << frag_bytes << " push " << push_bytes
       << " spec";
@@ -31,10 +30,9 @@ FullscreenPass::FullscreenPass(Context& ctx, const uint32_t* frag_spv, std::size
   key << " bindings";
   for (const Kernel::Binding& x : bindings) {
     b.push_back({x.binding, x.type, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
-    counts[x.type]++;
     key << " " << x.binding << ":" << int(x.type);
   }
-  compiled_ = std::static_pointer_cast<Compiled>(ctx.cached(key.str(), [&]() -> std::shared_ptr<void> {
+  return std::static_pointer_cast<Compiled>(ctx.cached(key.str(), [&]() -> std::shared_ptr<void> {
     auto c = std::make_shared<Compiled>();
     RenderPassDesc rd;
     rd.colors = {VK_FORMAT_R32G32B32A32_SFLOAT};
@@ -55,7 +53,24 @@ FullscreenPass::FullscreenPass(Context& ctx, const uint32_t* frag_spv, std::size
     c->pipeline = make_graphics_pipeline(ctx, gd);
     return c;
   }));
+}
+
+void FullscreenPass::precompile(Context& ctx, const uint32_t* frag_spv, std::size_t frag_bytes,
+                                const std::vector<Kernel::Binding>& bindings, uint32_t push_bytes,
+                                Specialization* spec) {
+  compile(ctx, frag_spv, frag_bytes, bindings, push_bytes, spec);
+}
+
+FullscreenPass::FullscreenPass(Context& ctx, const uint32_t* frag_spv, std::size_t frag_bytes,
+                               const std::vector<Kernel::Binding>& bindings, uint32_t push_bytes, Specialization* spec,
+                               VkImageView target, uint32_t width, uint32_t height)
+    : push_bytes_(push_bytes),
+      width_(width),
+      height_(height),
+      compiled_(compile(ctx, frag_spv, frag_bytes, bindings, push_bytes, spec)) {
   framebuffer_ = make_framebuffer(ctx, compiled_->pass, {target}, width, height, 1);
+  std::map<VkDescriptorType, uint32_t> counts;
+  for (const Kernel::Binding& x : bindings) counts[x.type]++;
   std::vector<VkDescriptorPoolSize> sizes;
   for (const auto& [type, n] : counts) sizes.push_back({type, n});
   pool_ = make_descriptor_pool(ctx, sizes, 1);

@@ -29,6 +29,10 @@ class FullscreenPass {
   void record(VkCommandBuffer cb, const void* push, VkRect2D area = {},
               const std::vector<uint32_t>& dynamic_offsets = {}) const;
 
+  // Builds (into the Context's cache) the pipeline such a pass uses, so that
+  // it can be made on another thread ahead of the pass.
+  static void precompile(Context& ctx, const uint32_t* frag_spv, std::size_t frag_bytes,
+                         const std::vector<Kernel::Binding>& bindings, uint32_t push_bytes, Specialization* spec);
   // Whether the device can blend into RGBA32F attachments.
   static bool supported(Context& ctx);
 
@@ -42,6 +46,9 @@ class FullscreenPass {
     PipelineLayout layout;
     PipelineHandle pipeline;
   };
+  static std::shared_ptr<Compiled> compile(Context& ctx, const uint32_t* frag_spv, std::size_t frag_bytes,
+                                           const std::vector<Kernel::Binding>& bindings, uint32_t push_bytes,
+                                           Specialization* spec);
   uint32_t push_bytes_, width_, height_;
   std::shared_ptr<Compiled> compiled_;
   Framebuffer framebuffer_;

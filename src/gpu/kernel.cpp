@@ -9,11 +9,9 @@
 
 namespace vsl {
 
-Kernel::Kernel(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::vector<Binding>& bindings,
-               uint32_t push_bytes, Specialization* spec)
-    : push_bytes_(push_bytes) {
-  std::vector<VkDescriptorSetLayoutBinding> b;
-  std::map<VkDescriptorType, uint32_t> counts;
+std::shared_ptr<Kernel::Compiled> Kernel::compile(Context& ctx, const uint32_t* spv, std::size_t bytes,
+                                                  const std::vector<Binding>& bindings, uint32_t push_bytes,
+                                                  Specialization* spec) {
   // The key: the embedded SPIR-V (its address identifies it), the constants,
   // the bindings and the push size.
   std::ostringstream key;
@@ -21,12 +19,12 @@ Kernel::Kernel(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::
   if (spec)
     for (uint32_t v : spec->values) key << " " << v;
   key << " bindings";
+  std::vector<VkDescriptorSetLayoutBinding> b;
   for (const Binding& x : bindings) {
     b.push_back({x.binding, x.type, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-    counts[x.type]++;
     key << " " << x.binding << ":" << int(x.type);
   }
-  compiled_ = std::static_pointer_cast<Compiled>(ctx.cached(key.str(), [&]() -> std::shared_ptr<void> {
+  return std::static_pointer_cast<Compiled>(ctx.cached(key.str(), [&]() -> std::shared_ptr<void> {
     auto c = std::make_shared<Compiled>();
     c->set_layout = make_set_layout(ctx, b);
     c->layout = make_pipeline_layout(ctx, {c->set_layout}, push_bytes, VK_SHADER_STAGE_COMPUTE_BIT);
@@ -34,6 +32,18 @@ Kernel::Kernel(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::
     c->pipeline = make_compute_pipeline(ctx, mod, c->layout, spec);
     return c;
   }));
+}
+
+void Kernel::precompile(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::vector<Binding>& bindings,
+                        uint32_t push_bytes, Specialization* spec) {
+  compile(ctx, spv, bytes, bindings, push_bytes, spec);
+}
+
+Kernel::Kernel(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::vector<Binding>& bindings,
+               uint32_t push_bytes, Specialization* spec)
+    : push_bytes_(push_bytes), compiled_(compile(ctx, spv, bytes, bindings, push_bytes, spec)) {
+  std::map<VkDescriptorType, uint32_t> counts;
+  for (const Binding& x : bindings) counts[x.type]++;
   std::vector<VkDescriptorPoolSize> sizes;
   for (const auto& [type, n] : counts) sizes.push_back({type, n});
   pool_ = make_descriptor_pool(ctx, sizes, 1);

@@ -20,6 +20,10 @@ class Kernel {
   };
   Kernel(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::vector<Binding>& bindings,
          uint32_t push_bytes, Specialization* spec = nullptr);
+  // Builds (into the Context's cache) the pipeline such a Kernel uses, so
+  // that it can be made on another thread ahead of the pass.
+  static void precompile(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::vector<Binding>& bindings,
+                         uint32_t push_bytes, Specialization* spec = nullptr);
 
   // Descriptor writes for the kernel's set; flush() them before dispatching.
   DescriptorWriter writer() const { return DescriptorWriter(set_); }
@@ -34,6 +38,9 @@ class Kernel {
     PipelineLayout layout;
     PipelineHandle pipeline;
   };
+  static std::shared_ptr<Compiled> compile(Context& ctx, const uint32_t* spv, std::size_t bytes,
+                                           const std::vector<Binding>& bindings, uint32_t push_bytes,
+                                           Specialization* spec);
   uint32_t push_bytes_;
   std::shared_ptr<Compiled> compiled_;
   DescriptorPool pool_;

@@ -50,6 +50,7 @@ double probe_row_light_seconds(Renderer& renderer, const RenderSettings& base) {
   using namespace budget_model;
   RenderSettings p = pilot_pass(base, Method::Vsl, kProbeSide, kProbeSide);
   p.lights = kProbeLights, p.rows = kProbeRows, p.cols = kProbeCols;
+  renderer.precompile_columns(p);  // not beside the rows it times
   const RenderStats st = renderer.render(p).stats;
   const double rows = st.host_time("rows");
   // No rows or no lights (a scene without emitters): its rows cost nothing.

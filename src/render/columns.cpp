@@ -59,7 +59,40 @@ glm::vec4 light_shadow_frame(const Scene& scene) {
   return glm::vec4(scene.bounds.center(), float(CONFIG_LIGHT_LIFT) * shadow_radius(scene));
 }
 
+// The shading pass's constants: the method's and the scene's, and the window.
+Specialization column_specialization(Context& ctx, const Scene& scene, const RenderSettings& s) {
+  Specialization spec = many_light_specialization(scene, s);
+  spec.add(/* COLUMN_WINDOW = */ light_window(ctx.properties().limits).lights);
+  return spec;
+}
+
+bool raster_columns(Context& ctx, const RenderSettings& s) {
+  return s.columns_pass == ColumnsPass::Raster && FullscreenPass::supported(ctx);
+}
+
+std::vector<Kernel::Binding> column_bindings(bool raster) {
+  std::vector<Kernel::Binding> sb = gbuffer_bindings();
+  if (!raster) sb.push_back({SHADE_BIND_ACCUM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
+  sb.push_back({SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
+  sb.push_back({SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
+  sb.push_back({SHADE_BIND_SHADOW, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER});
+  sb.push_back({SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
+  sb.push_back({SHADE_BIND_TILE_MASKS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+  return sb;
+}
+
 }  // namespace
+
+void precompile_columns(Context& ctx, const Scene& scene, const RenderSettings& s) {
+  Specialization spec = column_specialization(ctx, scene, s);
+  TileCull::precompile(ctx, &spec);
+  const uint32_t push = uint32_t(sizeof(shader::ShadePush));
+  if (raster_columns(ctx, s))
+    FullscreenPass::precompile(ctx, spv_shade_many_frag, sizeof(spv_shade_many_frag), column_bindings(true), push,
+                               &spec);
+  else
+    Kernel::precompile(ctx, spv_shade_many_comp, sizeof(spv_shade_many_comp), column_bindings(false), push, &spec);
+}
 
 GpuLight shadow_entry(const shader::VslLight& L, const Scene& scene, float weight, std::uint32_t index) {
   GpuLight g{};
@@ -77,9 +110,8 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   const uint32_t W = uint32_t(s.width), H = uint32_t(s.height);
   const uint32_t res = uint32_t(s.light_shadow_resolution);
   const std::size_t budget = s.shadow_memory;
-  Specialization spec = many_light_specialization(scene, s);
+  Specialization spec = column_specialization(ctx, scene, s);
   const LightWindow window = light_window(ctx.properties().limits);
-  spec.add(/* COLUMN_WINDOW = */ window.lights);
   // Columns: the representatives, weighted.
   ColumnSet cols;
   for (const Representative& r : reps) {
@@ -112,14 +144,8 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
   if (s.shadow_cull) shadow.cull_with(cols.shadows, views);
 
   // The Renderer's accumulation image has COLOR_ATTACHMENT usage wherever the raster pass is supported.
-  const bool raster = s.columns_pass == ColumnsPass::Raster && FullscreenPass::supported(ctx);
-  std::vector<Kernel::Binding> sb = gbuffer_bindings();
-  if (!raster) sb.push_back({SHADE_BIND_ACCUM, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
-  sb.push_back({SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
-  sb.push_back({SHADE_BIND_SHADOW_INFO, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
-  sb.push_back({SHADE_BIND_SHADOW, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER});
-  sb.push_back({SHADE_BIND_LIGHT_EVALS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC});
-  sb.push_back({SHADE_BIND_TILE_MASKS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+  const bool raster = raster_columns(ctx, s);
+  const std::vector<Kernel::Binding> sb = column_bindings(raster);
   const TileCull cull(ctx, gbuffer, gpu_scene.materials(), W, H, window.lights, col_lights.handle(), &spec);
   std::optional<Kernel> kernel;
   std::optional<FullscreenPass> fullscreen;

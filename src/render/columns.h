@@ -37,4 +37,9 @@ Image shade_columns(Context& ctx, const Scene& scene, const SceneGpu& gpu_scene,
                     const std::vector<shader::VslLight>& lights, const std::vector<Representative>& reps,
                     const RenderSettings& s, RenderStats& st);
 
+// Builds the columns' pipelines for these settings into the Context's cache;
+// render_lights runs it on another thread while the host evaluates the rows
+// (lavapipe takes a quarter of a second over the shading shader).
+void precompile_columns(Context& ctx, const Scene& scene, const RenderSettings& s);
+
 }  // namespace vsl

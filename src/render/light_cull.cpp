@@ -24,7 +24,21 @@ std::vector<Kernel::Binding> bounds_bindings() {
   return b;
 }
 
+std::vector<Kernel::Binding> cull_bindings() {
+  return {{SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
+          {SHADE_BIND_TILE_BOUNDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+          {SHADE_BIND_TILE_MASKS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+          {SHADE_BIND_TILE_COUNTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}};
+}
+
 }  // namespace
+
+void TileCull::precompile(Context& ctx, Specialization* spec) {
+  Kernel::precompile(ctx, spv_tile_bounds_comp, sizeof(spv_tile_bounds_comp), bounds_bindings(),
+                     uint32_t(sizeof(shader::ShadePush)), spec);
+  Kernel::precompile(ctx, spv_tile_cull_comp, sizeof(spv_tile_cull_comp), cull_bindings(),
+                     uint32_t(sizeof(shader::ShadePush)), spec);
+}
 
 TileCull::TileCull(Context& ctx, const GbufferPass& gbuffer, VkBuffer materials, uint32_t width, uint32_t height,
                    uint32_t window_lights, VkBuffer lights, Specialization* spec)
@@ -38,11 +52,7 @@ TileCull::TileCull(Context& ctx, const GbufferPass& gbuffer, VkBuffer materials,
       counts_(ctx, std::size_t(tiles_x_) * tiles_y_ * kCounts * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true),
       bounds_kernel_(ctx, spv_tile_bounds_comp, sizeof(spv_tile_bounds_comp), bounds_bindings(),
                      uint32_t(sizeof(shader::ShadePush)), spec),
-      cull_kernel_(ctx, spv_tile_cull_comp, sizeof(spv_tile_cull_comp),
-                   {{SHADE_BIND_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
-                    {SHADE_BIND_TILE_BOUNDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                    {SHADE_BIND_TILE_MASKS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                    {SHADE_BIND_TILE_COUNTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
+      cull_kernel_(ctx, spv_tile_cull_comp, sizeof(spv_tile_cull_comp), cull_bindings(),
                    uint32_t(sizeof(shader::ShadePush)), spec) {
   {
     DescriptorWriter w = bounds_kernel_.writer();

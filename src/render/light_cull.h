@@ -29,6 +29,10 @@ class TileCull {
   TileCull(Context& ctx, const GbufferPass& gbuffer, VkBuffer materials, uint32_t width, uint32_t height,
            uint32_t window_lights, VkBuffer lights, Specialization* spec);
 
+  // Builds the two passes' pipelines into the Context's cache (for another
+  // thread, ahead of the columns).
+  static void precompile(Context& ctx, Specialization* spec);
+
   // Tiles per image row, for ShadePush::tiles_x.
   uint32_t tiles_x() const { return tiles_x_; }
   const Buffer& masks() const { return masks_; }

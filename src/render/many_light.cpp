@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 
 #include "core/error.h"
 #include "gpu/timer.h"
@@ -129,6 +130,9 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
          limits.maxStorageBufferRange / sizeof(shader::VslLight), " lights");
 
   GpuTimer timer(ctx);
+  // The columns' pipelines are built on another thread meanwhile: the rows
+  // and the clustering are host work, and a pipeline is one thread's.
+  std::future<void> pipelines = std::async(std::launch::async, [&] { precompile_columns(ctx, scene, s); });
 
   // Which lights become columns, and with what weight.
   std::vector<Representative> reps;
@@ -163,6 +167,7 @@ RenderResult render_lights(Context& ctx, const Scene& scene, const RenderSetting
     st.host_seconds.emplace_back("clustering", since(t));
   }
 
+  pipelines.get();
   result.image = shade_columns(ctx, scene, gpu_scene, gbuffer, accum, timer, lights, reps, s, st);
   if (s.check) {
     st.nonfinite.emplace_back("gbuffer", nonfinite_gbuffer(ctx, gbuffer, render_area(s)));

@@ -10,6 +10,7 @@
 #include "host/path_tracer.h"
 #include "host/ray_scene.h"
 #include "render/background.h"
+#include "render/columns.h"
 #include "render/direct.h"
 #include "render/gbuffer_pass.h"
 #include "render/many_light.h"
@@ -32,6 +33,8 @@ Context& Renderer::context(const RenderSettings& s) {
   if (!ctx_) fail("--method ", method_name(s.method), " needs a Vulkan device");
   return *ctx_;
 }
+
+void Renderer::precompile_columns(const RenderSettings& s) { vsl::precompile_columns(context(s), scene_, s); }
 
 SceneGpu& Renderer::gpu_scene(const RenderSettings& s) {
   if (!gpu_ || gpu_simplify_ != s.shadow_simplify) {

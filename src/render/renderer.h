@@ -57,6 +57,11 @@ class Renderer {
 
   const RayScene& rays();  // built on first use
 
+  // Builds the columns' pipelines for these settings now, on this thread (a
+  // many-light render otherwise builds them beside its rows, which a caller
+  // timing the rows does not want).
+  void precompile_columns(const RenderSettings& settings);
+
  private:
   SceneGpu& gpu_scene(const RenderSettings& s);
   GbufferPass& gbuffer(const RenderSettings& s);
