@@ -65,6 +65,9 @@ class Context {
   int validation_messages() const { return messages_.load(); }
 
   uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+  VkMemoryPropertyFlags memory_flags(uint32_t type_index) const {
+    return type_index < mem_props_.memoryTypeCount ? mem_props_.memoryTypes[type_index].propertyFlags : 0;
+  }
 
   // Records with `record`, submits, and waits on a fence (headless style).
   void submit_and_wait(const std::function<void(VkCommandBuffer)>& record);

@@ -4,6 +4,7 @@
 
 #include "gpu/check.h"
 #include "gpu/context.h"
+#include "gpu/huge_pages.h"
 
 namespace vsl {
 
@@ -19,6 +20,7 @@ VkDeviceMemory allocate(Context& ctx, const VkMemoryRequirements& req, VkMemoryP
     fail("out of GPU memory allocating ", req.size / (1024 * 1024), " MiB on ", ctx.device_name(),
          " (reduce --res, --spp or --shadow-res)");
   VK_CHECK(r);
+  advise_huge_pages(ctx, mem, req.size, ai.memoryTypeIndex);
   return mem;
 }
 
