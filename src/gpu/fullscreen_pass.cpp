@@ -1,7 +1,6 @@
 #include "gpu/fullscreen_pass.h"
 
 #include <cstdint>
-#include <map>
 #include <sstream>
 #include <string>
 
@@ -69,11 +68,7 @@ FullscreenPass::FullscreenPass(Context& ctx, const uint32_t* frag_spv, std::size
       height_(height),
       compiled_(compile(ctx, frag_spv, frag_bytes, bindings, push_bytes, spec)) {
   framebuffer_ = make_framebuffer(ctx, compiled_->pass, {target}, width, height, 1);
-  std::map<VkDescriptorType, uint32_t> counts;
-  for (const Kernel::Binding& x : bindings) counts[x.type]++;
-  std::vector<VkDescriptorPoolSize> sizes;
-  for (const auto& [type, n] : counts) sizes.push_back({type, n});
-  pool_ = make_descriptor_pool(ctx, sizes, 1);
+  pool_ = make_descriptor_pool(ctx, pool_sizes(bindings), 1);
   set_ = allocate_set(ctx, pool_, compiled_->set_layout);
 }
 

@@ -2,8 +2,8 @@
 // (lavapipe), whose device memory is plain host memory. The first touch of
 // fresh memory page-faults every 4 KiB; on a 2-core VM that cost about 2.5 s
 // of CPU per GiB, more than a shadow pass's clear of the same memory, and
-// with huge pages about a thirtieth of it (docs/bench.md). The kernel's
-// default mode ("madvise") grants them only to ranges that ask.
+// with huge pages about a twenty-fifth (tools/first_touch.py). The
+// kernel's default mode ("madvise") grants them only to ranges that ask.
 #pragma once
 
 #include <vulkan/vulkan.h>

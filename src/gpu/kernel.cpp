@@ -34,6 +34,14 @@ std::shared_ptr<Kernel::Compiled> Kernel::compile(Context& ctx, const uint32_t* 
   }));
 }
 
+std::vector<VkDescriptorPoolSize> pool_sizes(const std::vector<Kernel::Binding>& bindings) {
+  std::map<VkDescriptorType, uint32_t> counts;
+  for (const Kernel::Binding& x : bindings) counts[x.type]++;
+  std::vector<VkDescriptorPoolSize> sizes;
+  for (const auto& [type, n] : counts) sizes.push_back({type, n});
+  return sizes;
+}
+
 void Kernel::precompile(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::vector<Binding>& bindings,
                         uint32_t push_bytes, Specialization* spec) {
   compile(ctx, spv, bytes, bindings, push_bytes, spec);
@@ -42,11 +50,7 @@ void Kernel::precompile(Context& ctx, const uint32_t* spv, std::size_t bytes, co
 Kernel::Kernel(Context& ctx, const uint32_t* spv, std::size_t bytes, const std::vector<Binding>& bindings,
                uint32_t push_bytes, Specialization* spec)
     : push_bytes_(push_bytes), compiled_(compile(ctx, spv, bytes, bindings, push_bytes, spec)) {
-  std::map<VkDescriptorType, uint32_t> counts;
-  for (const Binding& x : bindings) counts[x.type]++;
-  std::vector<VkDescriptorPoolSize> sizes;
-  for (const auto& [type, n] : counts) sizes.push_back({type, n});
-  pool_ = make_descriptor_pool(ctx, sizes, 1);
+  pool_ = make_descriptor_pool(ctx, pool_sizes(bindings), 1);
   set_ = allocate_set(ctx, pool_, compiled_->set_layout);
 }
 

@@ -47,4 +47,7 @@ class Kernel {
   VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
 
+// One descriptor of each binding's type, for a pool that holds one such set.
+std::vector<VkDescriptorPoolSize> pool_sizes(const std::vector<Kernel::Binding>& bindings);
+
 }  // namespace vsl
