@@ -84,20 +84,29 @@ vec4 shade_columns(ivec2 p) {
     // The set bits of the tile's masks, lowest first: the trip count is the
     // tile's, the same for all its pixels. Each loop's cost is its trip
     // count times its code, so the cone-only lights go through the lean one.
-    for (uint w = 0u; w * 32u < count; ++w) {
+    // Each loop tests its exit at its bottom too, as vsl_contribution's does
+    // (shared/vsl.h): otherwise llvmpipe runs its body once more, masked.
+    uint w = 0u;
+    for (;;) {
+      if (w * 32u >= count) break;
       uint cone = tile_masks[tile + words + w];
       uint m = cone;
-      while (m != 0u) {
+      for (;;) {
+        if (m == 0u) break;
         uint i = w * 32u + uint(findLSB(m));
         m &= m - 1u;
         sum += shade_column(c, r, ng, lx, i, true);
+        if (m == 0u) break;
       }
       m = tile_masks[tile + w] & ~cone;
-      while (m != 0u) {
+      for (;;) {
+        if (m == 0u) break;
         uint i = w * 32u + uint(findLSB(m));
         m &= m - 1u;
         sum += shade_column(c, r, ng, lx, i, false);
+        if (m == 0u) break;
       }
+      if (++w * 32u >= count) break;
     }
   }
   return vec4(sum * pc.camera.w, pc.add_emission != 0u ? pc.camera.w : 0.0);

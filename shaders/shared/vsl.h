@@ -261,7 +261,13 @@ VSL_INLINE vec3 vsl_contribution(CREF(Receiver) r, CREF(LobeSampler) lx, CREF(Li
   vec3 sum = vec3(0.0f);
   uint k = 0u;
   int s = 0;
-  for (uint i = 0u; i < n; ++i) {
+  // The loop's exit is tested at its bottom as well as its top: llvmpipe
+  // runs a loop's body once more, every lane masked, after the last lane
+  // has left at the top (docs/bench.md: a tenth of the columns' time in
+  // these loops); the top test alone covers n = 0.
+  uint i = 0u;
+  for (;;) {
+    if (i >= n) break;
     vec3 u = r3_point(k, s == 0 ? off_c : (s == 1 ? off_x : off_p));
     if (single) u.x = 0.0f;  // the centre's direction
     vec3 w;
@@ -292,6 +298,7 @@ VSL_INLINE vec3 vsl_contribution(CREF(Receiver) r, CREF(LobeSampler) lx, CREF(Li
       s = 0;
       k += 1u;
     }
+    if (++i >= n) break;
   }
   return vec3(L.phi) * scale * sum;
 }
