@@ -32,11 +32,11 @@ struct VslPass {
   double row_scale;
 };
 inline constexpr VslPass kVslPasses[] = {
-    {1000, 300, 100, 0.006428, 2.192, 8.144, 1.511},
-    {2500, 300, 300, 0.003908, 1.333, 7.517, 1.414},
-    {10000, 300, 300, 0.003098, 1.057, 7.118, 0.6679},
-    {10000, 300, 1000, 0.002243, 0.765, 6.418, 1.016},
-    {40000, 300, 1000, 0.002486, 0.8479, 6.417, 0.5428},
+    {1000, 300, 100, 0.006286, 2.194, 6.231, 1.627},
+    {2500, 300, 300, 0.003806, 1.328, 5.322, 1.293},
+    {10000, 300, 300, 0.003036, 1.06, 5.133, 0.7221},
+    {10000, 300, 1000, 0.002211, 0.7718, 4.788, 1.138},
+    {40000, 300, 1000, 0.00287, 1.002, 4.792, 0.6122},
 };
 
 // The VSL pilot: kVslPilotPasses small independent VSL renders of about
@@ -62,7 +62,7 @@ inline constexpr std::uint64_t kVslPilotLights = 1000;
 inline constexpr int kVslPilotRows = 100, kVslPilotCols = 100, kVslPilotShadowRes = 128;
 inline constexpr double kVslPilotMinSeconds = 15;
 inline constexpr int kVslPilotPasses = 2;
-inline constexpr double kPtVarianceExponent = 0.558;
+inline constexpr double kPtVarianceExponent = 0.577;
 // relMSE of the running mean ~ passes^kPassExponent.
 // Measured and not kept: minimising the expected relMSE rather than the
 // median the geometric fits give, each VSL prediction times exp(s^2 / 2)
@@ -74,7 +74,7 @@ inline constexpr double kPtVarianceExponent = 0.558;
 // path tracer at 2 s (cornell-glossy, cornell: worse in five of six); the
 // misses it aimed at (the gallery at 8 s, the tableau at 30 s) are 2-6x
 // under-predictions, which a 1.26-1.57x factor does not reach.
-inline constexpr double kPassExponent = -0.225;
+inline constexpr double kPassExponent = -0.224;
 
 // The probe: the tiny VSL render that also compiles the pipelines before
 // the first pass. Its host time in rows, over its rows times lights, is the
@@ -86,15 +86,15 @@ inline constexpr int kProbeRows = 64, kProbeCols = 8;
 // A VSL pass's cost (beside each configuration's per-(pixel, column) and
 // rows ones).
 inline constexpr double kGpuFixed = 0;             // GPU samples per pass
-inline constexpr double kGpuPerColumn = 9.422e+04;   // per shadow-mapped column: its cube map
-inline constexpr double kGpuPerColumnView = 1.282e+04;  // per column, times triangles^kTriangleExponent
+inline constexpr double kGpuPerColumn = 1.759e+04;   // per shadow-mapped column: its cube map
+inline constexpr double kGpuPerColumnView = 3.386e+04;  // per column, times triangles^kTriangleExponent
 inline constexpr double kTriangleExponent = 0.3;     // vsl bench's scale/ cases: culled, simplified
 inline constexpr double kCpuFixed = 0;               // CPU samples per pass, per thread
 // The first pass after the probe also allocates and first touches its
 // shadow maps, which later passes reuse (render/shadow_maps.h): GPU samples
 // more than the passes after it (the median over vsl-budget-cost's
-// configurations, quartiles 2.1e7 and 4.7e7; not tied to the maps'
+// configurations, quartiles 6.6e6 and 2.8e7; not tied to the maps'
 // bytes).
-inline constexpr double kFirstPassSetup = 2.9e7;
+inline constexpr double kFirstPassSetup = 1.4e7;
 
 }  // namespace vsl::budget_model
