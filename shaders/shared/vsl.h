@@ -263,8 +263,8 @@ VSL_INLINE vec3 vsl_contribution(CREF(Receiver) r, CREF(LobeSampler) lx, CREF(Li
   int s = 0;
   // The loop's exit is tested at its bottom as well as its top: llvmpipe
   // runs a loop's body once more, every lane masked, after the last lane
-  // has left at the top (docs/bench.md: a tenth of the columns' time in
-  // these loops); the top test alone covers n = 0.
+  // has left at the top (docs/bench.md: 12-27 % of the columns' time on
+  // six scenes); the top test alone covers n = 0.
   uint i = 0u;
   for (;;) {
     if (i >= n) break;
