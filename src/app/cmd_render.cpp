@@ -124,7 +124,11 @@ int cmd_render(const Options& o) {
   if (budget) {
     // Writing the outputs comes after the last pass: kept out of the budget.
     const double margin = 0.02 * o.budget + 2e-7 * double(rs.width) * rs.height;
-    plan = plan_budget(renderer, &*ctx, scene, o.render, o.budget - seconds_since(t0) - margin);
+    const double left = o.budget - seconds_since(t0) - margin;
+    if (left <= 0.0)
+      fail("--budget ", o.budget, ": loading the scene and starting the device took ",
+           std::round(seconds_since(t0) * 100.0) / 100.0, " s of it; give more time");
+    plan = plan_budget(renderer, &*ctx, scene, o.render, left);
     rs = plan->settings;
     if (!rs.quiet) std::fprintf(stderr, "vsl: %s\n", describe(*plan).c_str());
   }

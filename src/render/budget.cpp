@@ -173,7 +173,8 @@ BudgetPlan plan_budget(Renderer& renderer, Context* ctx, const Scene& scene, con
   plan.pilot_seconds = since(t0);
   const double left = seconds - plan.pilot_seconds;
   if (left <= 0.0)
-    fail("--budget ", seconds, ": planning alone took ", plan.pilot_seconds, " s; give more time");
+    fail("--budget: planning took ", std::round(plan.pilot_seconds * 100.0) / 100.0, " s of the ",
+         std::round(seconds * 100.0) / 100.0, " s it had; give more time");
 
   // margin: what a pass is planned to take, in predicted passes; planned
   // at its prediction, a choice of two passes ran one and lost to a single

@@ -127,5 +127,17 @@ TEST(BudgetCli, RefusesTheSettingsItChooses) {
   EXPECT_EQ(run_vsl("render cornell --budget 0 --quiet").status, 1);
 }
 
+// A budget that planning alone overruns: one line naming --budget, exit 1,
+// and no output written.
+TEST(BudgetCli, TooShortABudgetSaysSoAndWritesNothing) {
+  test::TempDir dir;
+  const auto r = run_vsl("render cornell --budget 0.1 --quiet -o " + (dir / "b.exr"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("--budget"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("give more time"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.exr"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.png"));
+}
+
 }  // namespace
 }  // namespace vsl
