@@ -57,10 +57,16 @@ inline constexpr VslPass kVslPasses[] = {
 // and not kept: 26 of 54 within noise, and the tableau at 30 s took VSL in
 // every seed (250 lights do not show its 10k-light passes' heavy tail);
 // the hall's 2 s planning grew from 0.59 to 0.81 s and its runs to 1.16 T.
+// From 6 s again (it was 15 s), with the model refitted to the faster
+// renderer: two alternating pairs of 8 s checks (budget_eval.py --budgets
+// 8, three seeds) gave 14 and 14 of 18 within noise against 13 and 13,
+// geometric mean over the best 1.15x and 1.11x against 1.22x and 1.22x:
+// the gallery took the path tracer in two seeds of three (2.2x better),
+// the tableau's seed 3 too (1.35x worse); the runs ended at 0.57-0.98 T.
 inline constexpr double kVslPilotPixels = 1024;
 inline constexpr std::uint64_t kVslPilotLights = 1000;
 inline constexpr int kVslPilotRows = 100, kVslPilotCols = 100, kVslPilotShadowRes = 128;
-inline constexpr double kVslPilotMinSeconds = 15;
+inline constexpr double kVslPilotMinSeconds = 6;
 inline constexpr int kVslPilotPasses = 2;
 inline constexpr double kPtVarianceExponent = 0.577;
 // relMSE of the running mean ~ passes^kPassExponent.
