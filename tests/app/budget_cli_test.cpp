@@ -127,7 +127,7 @@ TEST(BudgetCli, RefusesTheSettingsItChooses) {
   EXPECT_EQ(run_vsl("render cornell --budget 0 --quiet").status, 1);
 }
 
-// A budget that planning alone overruns: one line naming --budget, exit 1,
+// A budget that start-up or planning alone spends: one line naming --budget, exit 1,
 // and no output written.
 TEST(BudgetCli, TooShortABudgetSaysSoAndWritesNothing) {
   test::TempDir dir;
