@@ -1,8 +1,6 @@
 #include "gpu/calibration.h"
 
-#include <algorithm>
 #include <chrono>
-#include <vector>
 #include "shared/config.h"
 
 #include "gpu/check.h"
@@ -75,11 +73,16 @@ Calibration run_calibration(Context& ctx, uint32_t invocations, uint32_t samples
 }
 
 Calibration calibrate(Context& ctx, uint32_t invocations) {
-  std::vector<Calibration> runs;
-  for (int i = 0; i < 3; ++i) runs.push_back(run_calibration(ctx, invocations, 64));
-  std::sort(runs.begin(), runs.end(),
-            [](const Calibration& a, const Calibration& b) { return a.ns_per_sample < b.ns_per_sample; });
-  return runs[1];
+  // The first dispatch in a process is a warm-up, 1.3x slow; of the rest,
+  // the fastest, as interference only ever slows one (a median of three
+  // with the warm-up among them read 5.5-6.3 ns where the rest gave 4.4-4.6).
+  run_calibration(ctx, invocations, 64);
+  Calibration best = run_calibration(ctx, invocations, 64);
+  for (int i = 0; i < 2; ++i) {
+    const Calibration c = run_calibration(ctx, invocations, 64);
+    if (c.ns_per_sample > 0.0 && (!(best.ns_per_sample > 0.0) || c.ns_per_sample < best.ns_per_sample)) best = c;
+  }
+  return best;
 }
 
 }  // namespace vsl

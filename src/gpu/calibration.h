@@ -22,9 +22,9 @@ struct Calibration {
 // One dispatch of `invocations` x `samples_each`.
 Calibration run_calibration(Context& ctx, std::uint32_t invocations = 65536, std::uint32_t samples_each = 64);
 
-// The unit: the median of three dispatches (lavapipe compiles the kernel
-// during the first, which alone measured 2x slow). vsl bench, the tradeoff
-// sweep and --budget all use it.
+// The unit: the fastest of three dispatches after a warm-up one (the
+// first in a process measured 1.3x slow on lavapipe, 5.7-6.2 ns against
+// 4.4-4.6). vsl bench, the tradeoff sweep and --budget all use it.
 Calibration calibrate(Context& ctx, std::uint32_t invocations = 65536);
 
 }  // namespace vsl
