@@ -49,6 +49,11 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
 struct Row {
   std::string method, label;
   std::uint64_t lights = 0;
@@ -184,9 +189,14 @@ int main(int argc, char** argv) {
     co.quiet = true;
     Context ctx(co);
     // The machine's units (the budget's cost model is fitted in them,
-    // render/budget.h), measured first.
-    const double gpu_ns = calibrate(ctx).ns_per_sample;
-    const double cpu_ns = run_cpu_calibration().ns_per_sample;
+    // render/budget.h): measured beside each configuration, the CSV gets
+    // their medians. One sample right after the path tracer read 6.9 ns
+    // where the rest of the hour gave 4.4.
+    std::vector<double> gpu_samples, cpu_samples;
+    auto calibrate_here = [&] {
+      gpu_samples.push_back(calibrate(ctx).ns_per_sample);
+      cpu_samples.push_back(run_cpu_calibration().ns_per_sample);
+    };
     struct Knobs {
       Method method;
       std::uint64_t lights;
@@ -214,7 +224,8 @@ int main(int argc, char** argv) {
     };
     const auto knob_set = lean ? std::vector<Knobs>(std::begin(lean_knobs), std::end(lean_knobs))
                                : std::vector<Knobs>(std::begin(knobs), std::end(knobs));
-    for (const Knobs& k : knob_set)
+    for (const Knobs& k : knob_set) {
+      calibrate_here();
       for (int s = 1; s <= seeds; ++s) {
         RenderSettings rs;
         rs.width = rs.height = res;
@@ -244,6 +255,7 @@ int main(int argc, char** argv) {
         r.m = compare_images(out.image, ref, 0.01);
         report(r);
       }
+    }
 
     // Progressive VSL: one run per seed, its running mean measured at
     // powers of two (the comparison's own time left out).
@@ -256,6 +268,7 @@ int main(int argc, char** argv) {
                                           : std::vector<Pass>{{1000, 100, 2.0f}, {2500, 300, 2.0f}};
     for (const Pass& k : passes)
       for (int s = 1; s <= seeds; ++s) {
+        calibrate_here();
         RenderSettings rs;
         rs.width = rs.height = res;
         rs.quiet = true;
@@ -290,6 +303,7 @@ int main(int argc, char** argv) {
         renderer.render(rs, hooks);
       }
 
+    const double gpu_ns = median(gpu_samples), cpu_ns = median(cpu_samples);
     std::string csv = "scene,method,label,lights,cols,rows,spp,clamp,radius_scale,vsl_samples,seed,seconds,relmse,rmse,"
                       "smape,luminance_ratio,pixels,triangles,gpu_calibration_ns,cpu_calibration_ns,threads,device,"
                       "reference_relmse\n";

@@ -8,14 +8,15 @@ configuration of the sweep at T: the path tracer's relMSE interpolated
 log-log at T (extrapolated 1/t past its runs), every other configuration
 whose median time is at most T (the path tracer's first point is one pass,
 whose relMSE over 4,096 is the reference's own noise), with the sweep's
-times scaled to the run's own calibration samples (at_speed), so that a
-machine faster or slower today than on the sweep's day does not move the
-verdict. "Within noise": the run's relMSE is at most
+times scaled by the run's own calibration samples over the sweep's (the
+median over its scenes' CSVs; at_speed), so that a machine faster or
+slower today than on the sweep's day does not move the verdict. "Within noise": the run's relMSE is at most
 the best's plus twice the best's standard error over the sweep's seeds
 (at least 10 % of it).
 """
 import argparse
 import csv
+import glob
 import json
 import math
 import os
@@ -45,6 +46,16 @@ def calibrations(path):
         rs = list(csv.DictReader(f))
     med = lambda k: statistics.median(float(r[k]) for r in rs if r.get(k)) if any(r.get(k) for r in rs) else 0.0
     return med("gpu_calibration_ns"), med("cpu_calibration_ns")
+
+
+def sweep_calibrations(sweeps):
+    """The sweep's hour's calibration samples (GPU, CPU ns): the median over
+    its scenes' CSVs. One scene's sample, taken right after its path tracer
+    ran, read 6.9 ns where the other five gave 4.4-5.1 (their renders as
+    fast as each other's)."""
+    cals = [calibrations(p) for p in sorted(glob.glob(os.path.join(sweeps, "tradeoff-*.csv")))]
+    med = lambda i: statistics.median(c[i] for c in cals) if any(c[i] > 0 for c in cals) else 0.0
+    return (med(0), med(1)) if cals else (0.0, 0.0)
 
 
 def sweep(path):
@@ -151,7 +162,7 @@ def rescore(path, sweeps, tmp):
         scene, T, e = r[0], float(r[1]), float(r[8])
         if scene not in cache:
             csv_path = os.path.join(sweeps, f"tradeoff-{scene}.csv")
-            cache[scene] = (at_speed(sweep(csv_path), *speed_ratios(run_cal, calibrations(csv_path))), noise_of(csv_path),
+            cache[scene] = (at_speed(sweep(csv_path), *speed_ratios(run_cal, sweep_calibrations(sweeps))), noise_of(csv_path),
                             {m: process_overhead(scene, m, tmp) for m in ("pt", "vsl")})
         pts, noise, oh = cache[scene]
         best = best_fixed(pts, T, oh, noise)
@@ -222,7 +233,7 @@ def main():
         for scene in args.scenes.split():
             csv_path = os.path.join(args.sweeps, f"tradeoff-{scene}.csv")
             pts, noise = sweep(csv_path), noise_of(csv_path)
-            sweep_cal.append(calibrations(csv_path))
+            sweep_cal.append(sweep_calibrations(args.sweeps))
             ref = os.path.join(args.sweeps, f"reference-{scene}-{args.res}-4096.exr")
             # The fixed configurations as commands, as the budget's runs are timed.
             oh = {m: process_overhead(scene, m, tmp) for m in ("pt", "vsl")}
