@@ -217,8 +217,8 @@ def main():
              "on each scene, timed from process start to exit, its relMSE against the sweep's reference "
              f"(`{args.sweeps}/`, `bash tools/tradeoff.sh`; less the reference's own noise where the sweep measured it), "
              "and the best fixed configuration of that sweep at T, run as a command: the sweep times render() in one "
-             "process, so each of its times gets what a process adds, measured per scene, and is scaled to the "
-             "run's own calibration samples (see tools/budget_eval.py and the lines under the table). The model is in "
+             "process, so each of its times gets what a process adds, measured per scene, and is scaled by the "
+             "run's own calibration samples over the sweep's (see tools/budget_eval.py and the lines under the table). The model is in "
              "docs/budget-model.md.", "",
              "| scene | T (s) | seed | choice | predicted relMSE (best other) | passes | time (s) | time / T | relMSE | "
              "best fixed at T | its relMSE | ratio | within noise |",
@@ -287,8 +287,9 @@ def main():
         g_s, c_s, g_r, c_r = med(sweep_cal, 0), med(sweep_cal, 1), med(run_cal, 0), med(run_cal, 1)
         lines += ["", f"Calibration samples (medians): the sweep's GPU {g_s:.2f} ns, CPU {c_s:.1f} ns; these runs' "
                   f"GPU {g_r:.2f} ns, CPU {c_r:.1f} ns."]
-        lines[-1] += (" Each run's best fixed configuration is the sweep's with its times scaled to that run's "
-                      "own calibration samples (the path tracer's by the CPU's, the others' by the GPU's).")
+        lines[-1] += (" Each run's best fixed configuration is the sweep's with its times scaled by that run's "
+                      "own calibration samples over the sweep's medians (the path tracer's by the CPU's, the others' by "
+                      "the GPU's).")
         if g_s > 0 and c_s > 0 and (abs(g_r / g_s - 1) > 0.15 or abs(c_r / c_s - 1) > 0.15):
             lines[-1] += (f" They differ by more than 15 % (GPU {g_r / g_s:.2f}x, CPU {c_r / c_s:.2f}x), so the "
                           "scaling carries much of the comparison; a sweep rerun here (`bash tools/tradeoff.sh`) "

@@ -32,11 +32,11 @@ struct VslPass {
   double row_scale;
 };
 inline constexpr VslPass kVslPasses[] = {
-    {1000, 300, 100, 0.006286, 2.194, 6.231, 1.627},
-    {2500, 300, 300, 0.003806, 1.328, 5.322, 1.293},
-    {10000, 300, 300, 0.003036, 1.06, 5.133, 0.7221},
-    {10000, 300, 1000, 0.002211, 0.7718, 4.788, 1.138},
-    {40000, 300, 1000, 0.00287, 1.002, 4.792, 0.6122},
+    {1000, 300, 100, 0.006286, 2.194, 6.173, 1.544},
+    {2500, 300, 300, 0.003806, 1.328, 5.195, 1.295},
+    {10000, 300, 300, 0.003036, 1.06, 4.668, 0.731},
+    {10000, 300, 1000, 0.002211, 0.7718, 4.679, 1.002},
+    {40000, 300, 1000, 0.00287, 1.002, 4.665, 0.5979},
 };
 
 // The VSL pilot: kVslPilotPasses small independent VSL renders of about
@@ -92,15 +92,15 @@ inline constexpr int kProbeRows = 64, kProbeCols = 8;
 // A VSL pass's cost (beside each configuration's per-(pixel, column) and
 // rows ones).
 inline constexpr double kGpuFixed = 0;             // GPU samples per pass
-inline constexpr double kGpuPerColumn = 1.759e+04;   // per shadow-mapped column: its cube map
-inline constexpr double kGpuPerColumnView = 3.386e+04;  // per column, times triangles^kTriangleExponent
+inline constexpr double kGpuPerColumn = 1.615e+04;   // per shadow-mapped column: its cube map
+inline constexpr double kGpuPerColumnView = 3.603e+04;  // per column, times triangles^kTriangleExponent
 inline constexpr double kTriangleExponent = 0.3;     // vsl bench's scale/ cases: culled, simplified
 inline constexpr double kCpuFixed = 0;               // CPU samples per pass, per thread
 // The first pass after the probe also allocates and first touches its
 // shadow maps, which later passes reuse (render/shadow_maps.h): GPU samples
 // more than the passes after it (the median over vsl-budget-cost's
-// configurations, quartiles 6.6e6 and 2.8e7; not tied to the maps'
+// configurations, quartiles 6.4e6 and 2.8e7; not tied to the maps'
 // bytes).
-inline constexpr double kFirstPassSetup = 1.4e7;
+inline constexpr double kFirstPassSetup = 1.1e7;
 
 }  // namespace vsl::budget_model
