@@ -1,7 +1,8 @@
 """tools/budget_eval.py scores --budget against the sweep's fixed
 configurations at T. A machine slower today than on the sweep's day must
-not move the verdict: the sweep's times are scaled to the run's own
-calibration samples, the path tracer's by the CPU's, the rest by the GPU's."""
+not move the verdict: the sweep's times are scaled by the run's own
+calibration samples over the sweep's (the median over its scenes), the
+path tracer's by the CPU's, the rest by the GPU's."""
 import pathlib
 import sys
 
@@ -32,3 +33,13 @@ check(abs(be.pt_at(slow_cpu, 2.0, 4096, True)[0] - 1.0) < 1e-12, "the path trace
 # Unknown calibrations leave the sweep as it is.
 check(be.at_speed(pts, *be.speed_ratios((0.0, 0.0), (6.0, 40.0))) == pts, "unknown calibrations change nothing")
 check(be.speed_ratios((6.0, 40.0), (0.0, 0.0)) == (0.0, 0.0), "a sweep without calibrations gives no ratio")
+
+# The sweep's unit is the median over its scenes' CSVs: one scene's sample
+# taken at a slow moment (6.9 ns) does not rescale the others.
+import tempfile  # noqa: E402
+with tempfile.TemporaryDirectory() as d:
+    for scene, g, c in [("a", 4.4, 30.0), ("b", 6.9, 31.0), ("c", 4.5, 29.0)]:
+        with open(pathlib.Path(d) / f"tradeoff-{scene}.csv", "w") as f:
+            f.write("scene,gpu_calibration_ns,cpu_calibration_ns\n" + "".join(f"{scene},{g},{c}\n" for _ in range(3)))
+    check(be.sweep_calibrations(d) == (4.5, 30.0), f"the median over the scenes: {be.sweep_calibrations(d)}")
+    check(be.sweep_calibrations(str(pathlib.Path(d) / "none")) == (0.0, 0.0), "no sweep, no calibration")
