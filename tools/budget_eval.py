@@ -10,8 +10,8 @@ whose median time is at most T (the path tracer's first point is one pass,
 whose relMSE over 4,096 is the reference's own noise), with the sweep's
 times scaled by the run's own calibration samples over the sweep's (the
 median over its scenes' CSVs; at_speed), so that a machine faster or
-slower today than on the sweep's day does not move the verdict. "Within noise": the run's relMSE is at most
-the best's plus twice the best's standard error over the sweep's seeds
+slower today than on the sweep's day does not move the verdict. "Within
+noise": the run's relMSE is at most the best's plus twice the best's standard error over the sweep's seeds
 (at least 10 % of it).
 """
 import argparse
@@ -158,11 +158,12 @@ def rescore(path, sweeps, tmp):
         if m:
             run_cal = (float(m.group(1)), float(m.group(2)))
     cells, hits, ratios, cache = defaultdict(list), 0, [], {}
+    sweep_unit = sweep_calibrations(sweeps)
     for r in rows:
         scene, T, e = r[0], float(r[1]), float(r[8])
         if scene not in cache:
             csv_path = os.path.join(sweeps, f"tradeoff-{scene}.csv")
-            cache[scene] = (at_speed(sweep(csv_path), *speed_ratios(run_cal, sweep_calibrations(sweeps))), noise_of(csv_path),
+            cache[scene] = (at_speed(sweep(csv_path), *speed_ratios(run_cal, sweep_unit)), noise_of(csv_path),
                             {m: process_overhead(scene, m, tmp) for m in ("pt", "vsl")})
         pts, noise, oh = cache[scene]
         best = best_fixed(pts, T, oh, noise)
@@ -228,12 +229,12 @@ def main():
     runs = []  # the sweep CSV's columns that plot_tradeoff.py reads
     cells = defaultdict(list)  # (scene, T): each seed's (relMSE, best fixed)
     overheads = []  # (scene, pt, Vulkan) seconds a command adds to the sweep's times
-    sweep_cal, run_cal = [], []  # (GPU, CPU) calibration ns: the sweep's scenes, the budget runs
+    sweep_unit = sweep_calibrations(args.sweeps)  # (GPU, CPU) calibration ns
+    run_cal = []  # the budget runs'
     with tempfile.TemporaryDirectory() as tmp:
         for scene in args.scenes.split():
             csv_path = os.path.join(args.sweeps, f"tradeoff-{scene}.csv")
             pts, noise = sweep(csv_path), noise_of(csv_path)
-            sweep_cal.append(sweep_calibrations(args.sweeps))
             ref = os.path.join(args.sweeps, f"reference-{scene}-{args.res}-4096.exr")
             # The fixed configurations as commands, as the budget's runs are timed.
             oh = {m: process_overhead(scene, m, tmp) for m in ("pt", "vsl")}
@@ -251,7 +252,7 @@ def main():
                 run_cal.append((st["budget"].get("gpu_calibration_ns", 0.0), st["budget"].get("cpu_calibration_ns", 0.0)))
                 passes = st.get("progressive", st.get("path_tracer", {})).get("passes", 0)
                 # The fixed configurations at the speed this run planned with.
-                best = best_fixed(at_speed(pts, *speed_ratios(run_cal[-1], sweep_cal[-1])), T, oh, noise)
+                best = best_fixed(at_speed(pts, *speed_ratios(run_cal[-1], sweep_unit)), T, oh, noise)
                 within = e <= per_run_bound(best)
                 ok &= within
                 cands = st["budget"]["candidates"]
@@ -280,11 +281,11 @@ def main():
         lines += ["", "What a command adds to the sweep's times (the median process time of an 8x8 render, 3 runs): "
                   + "; ".join(f"{sc} {a:.2f} s (pt), {b:.2f} s (vsl)" for sc, a, b in overheads) + "."]
         print(lines[-1])
-    if sweep_cal and run_cal:
+    if run_cal:
         # The sweep's times are its machine's: on a faster one every fixed
         # configuration would do better at T than the sweep says.
         med = lambda xs, i: statistics.median(x[i] for x in xs)
-        g_s, c_s, g_r, c_r = med(sweep_cal, 0), med(sweep_cal, 1), med(run_cal, 0), med(run_cal, 1)
+        (g_s, c_s), g_r, c_r = sweep_unit, med(run_cal, 0), med(run_cal, 1)
         lines += ["", f"Calibration samples (medians): the sweep's GPU {g_s:.2f} ns, CPU {c_s:.1f} ns; these runs' "
                   f"GPU {g_r:.2f} ns, CPU {c_r:.1f} ns."]
         lines[-1] += (" Each run's best fixed configuration is the sweep's with its times scaled by that run's "
