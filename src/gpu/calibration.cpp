@@ -73,12 +73,10 @@ Calibration run_calibration(Context& ctx, uint32_t invocations, uint32_t samples
 }
 
 Calibration calibrate(Context& ctx, uint32_t invocations) {
-  // The first dispatch in a process is a warm-up, 1.3x slow; of the rest,
-  // the fastest, as interference only ever slows one (a median of three
-  // with the warm-up among them read 5.5-6.3 ns where the rest gave 4.4-4.6).
-  run_calibration(ctx, invocations, 64);
-  Calibration best = run_calibration(ctx, invocations, 64);
-  for (int i = 0; i < 2; ++i) {
+  run_calibration(ctx, invocations, 64);  // the warm-up (calibration.h)
+  // The fastest: interference only ever slows a dispatch.
+  Calibration best;
+  for (int i = 0; i < 3; ++i) {
     const Calibration c = run_calibration(ctx, invocations, 64);
     if (c.ns_per_sample > 0.0 && (!(best.ns_per_sample > 0.0) || c.ns_per_sample < best.ns_per_sample)) best = c;
   }
